@@ -13,19 +13,25 @@ Printed, in one run:
 3. the CPU time per student of the direct path (build into openpyxl, serialise) and of
    the stamped path (build into a recording, splice), in this process, which a loaded
    machine disturbs less than wall time;
-4. with ``--large``, the same class of M students, and the ratio of its time to the
-   small class's against the target M/N (± 10 %).
+4. the CPU time per student of the answer key and the manifest's entries (what the main
+   process does while the workers build), from the class's own manifest;
+5. with ``--large``, the same class of M students, and the ratio of its time to the
+   small class's against the target M/N (± 10 %); the memory `load_key` holds and needs
+   at its peak for that class's manifest (measured by tracemalloc).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import resource
 import sys
 import tempfile
 import time
+import tracemalloc
 from pathlib import Path
+from types import SimpleNamespace
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -35,8 +41,10 @@ from reference import bare_write, write_roster  # noqa: E402
 
 import workbook  # noqa: E402, F401  (first: it chooses openpyxl's XML writer, see workbook/__init__.py)
 from compass.variants import draw_variant, load_class_template  # noqa: E402
+from workbook.answer_key import AnswerKey  # noqa: E402
 from workbook.build import build_workbook  # noqa: E402
-from workbook.classroom import make_class  # noqa: E402
+from workbook.classkey import load_key  # noqa: E402
+from workbook.classroom import _StudentEntries, make_class  # noqa: E402
 from workbook.reproducible import workbook_bytes  # noqa: E402
 from workbook.stamp import ExerciseStamp  # noqa: E402
 
@@ -84,6 +92,33 @@ def _cpu_per_student(n: int = 20) -> tuple[float, float]:
     return direct / n, stamped / n
 
 
+def _key_cpu_per_student(manifest: Path, out: Path) -> float:
+    """CPU seconds per student of the answer key and the manifest's entries, in this process."""
+    data = json.loads(manifest.read_text(encoding="utf-8"))
+    students = data["students"]
+    members = [SimpleNamespace(student=SimpleNamespace(id=s["id"], name=s["name"]),
+                               path=Path(s["file"]), variant=SimpleNamespace(variant_id=s["variant_id"]))
+               for s in students]
+    start = time.process_time()
+    key, entries = AnswerKey(data["answers"]), _StudentEntries()
+    for member, student in zip(members, students, strict=True):
+        key.add(member, student["expected"])
+        entries.append(student)
+    key.save(out / "answer-key.xlsx")
+    entries.write(out / "manifest.json", {**data, "students": entries.PLACE}, force=False)
+    return (time.process_time() - start) / len(students)
+
+
+def _key_memory(manifest: Path) -> tuple[float, float]:
+    """MB that `load_key` holds, and needs at its peak, for ``manifest``."""
+    tracemalloc.start()
+    key = load_key(manifest)
+    held, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    del key
+    return held / 2**20, peak / 2**20
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--students", type=int, default=300)
@@ -100,8 +135,12 @@ def main(argv: list[str] | None = None) -> int:
         first = sorted((tmp / f"class-{n}").glob("1000-*.xlsx"))[0]
         t_bare = bare_write(first, bare_dir, n)
         direct, stamped = _cpu_per_student()
+        (tmp / "key").mkdir()
+        key_cpu = _key_cpu_per_student(tmp / f"class-{n}" / "manifest.json", tmp / "key")
         t_large = _class(tmp, args.large, args.workers) if args.large else None
         peak_large = _peak_mb() if args.large else None
+        key_memory = _key_memory(tmp / f"class-{args.large}" / "manifest.json") \
+            if args.large else None
     ratio = t_class / t_bare
     print(f"class of {n} students on {os.cpu_count()} cores (workers: {args.workers or 'default'})")
     print(f"generate (make_class)          {t_class:6.2f} s   peak memory {peak:.0f} MB")
@@ -109,6 +148,7 @@ def main(argv: list[str] | None = None) -> int:
           f"target ≤ {TARGET_RATIO}: {'OK' if ratio <= TARGET_RATIO else 'OVER'})")
     print(f"  CPU per student: direct {1e3 * direct:.1f} ms, stamped {1e3 * stamped:.1f} ms "
           f"({direct / stamped:.1f}× less)")
+    print(f"  CPU per student of the answer key and the manifest: {1e3 * key_cpu:.1f} ms")
     if t_large is not None:
         scale = t_large / t_class
         target = args.large / n
@@ -116,6 +156,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"class of {args.large}: {t_large:6.2f} s   peak memory {peak_large:.0f} MB   "
               f"({scale:.2f}× the class of {n}; target ≤ {target:.0f}× ± 10 %: "
               f"{'OK' if ok else 'OVER'})")
+        print(f"  its key loaded (load_key): {key_memory[0]:.0f} MB held, "
+              f"{key_memory[1]:.0f} MB at the peak")
     return 0
 
 

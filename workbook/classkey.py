@@ -12,7 +12,8 @@ import json
 import math
 import re
 import unicodedata
-from collections.abc import Callable
+from array import array
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NoReturn
@@ -38,14 +39,29 @@ __all__ = [
 
 @dataclass(frozen=True)
 class StudentKey:
-    """One student of a class key."""
+    """One student of a class key.
+
+    Held compactly: the expected values alone (an array of doubles when all are numbers),
+    beside the answer cells every student of the class shares; a class of 3 000 keeps
+    about 4 kB a student instead of some 500 objects.
+    """
 
     id: str
     name: str
     file: str
     variant_id: str
     fingerprint: str
-    expected: tuple[Expectation, ...]
+    values: Sequence[float | str]
+    """The expected answers, in the order of ``cells``."""
+    cells: tuple[Expectation, ...] = field(repr=False, compare=False)
+    """The class's answer cells (their values unused): one tuple shared by every student."""
+
+    @property
+    def expected(self) -> tuple[Expectation, ...]:
+        """Every answer cell with this student's expected value (made when asked)."""
+        return tuple(Expectation(c.name, c.index, c.quantity, value, c.sheet, c.cell,
+                                 c.equation, c.formula)
+                     for c, value in zip(self.cells, self.values, strict=True))
 
 
 @dataclass
@@ -93,34 +109,53 @@ def load_key(path: str | Path) -> ClassKey:
     if path.is_dir():
         path = path / MANIFEST_NAME
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        data = json.loads(path.read_text(encoding="utf-8"), object_hook=_compact_expected)
     except FileNotFoundError:
         raise KeyFileError(f"{path}: class key not found; give DIR/manifest.json") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
         raise KeyFileError(f"{path}: not a readable class key ({one_line(exc)[:160]})") from None
     _validate_manifest(data, path)
-    schema = data["answers"]
+    cells = []
+    for a in data["answers"]:
+        count = len(a["cells"])
+        indices = a.get("indices") or range(count)
+        formulas = a.get("formulas") or [""] * count
+        cells.extend(Expectation(a["name"], int(i), a.get("quantity", ""), 0.0,
+                                 a.get("sheet", ""), cell, a.get("equation", ""), str(formula))
+                     for i, cell, formula in zip(indices, a["cells"], formulas, strict=True))
+    shared = tuple(cells)
+    names = [a["name"] for a in data["answers"]]
     students = []
-    for s in data["students"]:
-        expected = []
-        for a in schema:
-            values = s["expected"][a["name"]]
-            indices = a.get("indices") or list(range(len(values)))
-            cells = a.get("cells") or [""] * len(values)
-            formulas = a.get("formulas") or [""] * len(values)
-            for i, value, cell, formula in zip(indices, values, cells, formulas, strict=True):
-                expected.append(Expectation(a["name"], int(i), a.get("quantity", ""),
-                                            value, a.get("sheet", ""), cell,
-                                            a.get("equation", ""), str(formula)))
+    for s in data.pop("students"):
+        values = [s["expected"][name] for name in names]
+        if all(isinstance(v, array) for v in values):
+            flat = array("d")
+            for v in values:
+                flat.extend(v)
+        else:
+            flat = tuple(x for v in values for x in v)
         students.append(StudentKey(str(s["id"]), str(s["name"]), str(s["file"]),
                                    str(s["variant_id"]), str(s.get("fingerprint", "")),
-                                   tuple(expected)))
+                                   flat, shared))
     lang = data.get("lang", "en")
     rubric = Rubric.from_dict(data["rubric"]) if "rubric" in data else DEFAULT_RUBRIC
     return ClassKey(str(path), int(data["class_seed"]),
                     tuple(data.get("fingerprint_names", ())), students,
                     str(data.get("answer_key", "")),
                     lang if lang in LANGUAGES else "en", rubric)
+
+
+def _compact_expected(obj: dict) -> dict:
+    """While the manifest is parsed: a student's expected values that are all finite
+    floats become an array of doubles at once, so a class's key never holds them all as
+    objects (anything else is left as read, for the validation to judge)."""
+    expected = obj.get("expected")
+    if isinstance(expected, dict) and "id" in obj:
+        for name, values in expected.items():
+            if isinstance(values, list) and all(type(v) is float and math.isfinite(v)
+                                                for v in values):
+                expected[name] = array("d", values)
+    return obj
 
 
 _SHA256 = re.compile(r"[0-9a-f]{64}")
@@ -214,7 +249,7 @@ def _validate_manifest(data: object, path: Path) -> None:
             refuse(f"{where}.expected", "not an object")
         for name, count in lengths.items():
             values = expected.get(name)
-            if not isinstance(values, list) or len(values) != count:
+            if not isinstance(values, list | array) or len(values) != count:
                 refuse(f"{where}.expected.{name}", f"not {count} values")
             for value in values:
                 number = isinstance(value, int | float) and not isinstance(value, bool) \

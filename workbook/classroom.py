@@ -19,9 +19,10 @@ file under an exercise's name (a collected submission).
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
+import io
 import json
+import zlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from importlib import metadata
@@ -31,6 +32,7 @@ from openpyxl.utils.cell import range_boundaries
 
 from compass.variants import ClassTemplate, Variant, draw_variant, load_class_template
 
+from .answer_key import AnswerKey
 from .errors import (
     ChangedClassFileError,
     ClassSeedMismatchError,
@@ -159,10 +161,16 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
+def _without_expected(obj: dict) -> dict:
+    if "sha256" in obj:
+        obj.pop("expected", None)
+    return obj
+
+
 def _earlier_manifest(path: Path) -> dict | None:
     """The manifest an earlier class run left at ``path``, or None if absent or not one."""
-    try:
-        manifest = json.loads(path.read_text(encoding="utf-8"))
+    try:  # only the files and digests are needed: no student's expected values are kept
+        manifest = json.loads(path.read_text(encoding="utf-8"), object_hook=_without_expected)
     except (OSError, UnicodeDecodeError, ValueError):
         return None
     if (not isinstance(manifest, dict) or manifest.get("format") != MANIFEST_FORMAT
@@ -226,67 +234,6 @@ def _check_outputs(paths: Sequence[Path], key_path: Path, manifest_path: Path,
                     f"of {manifest_path.name} wrote ({'submissions' if many else 'a submission'}?)")
         raise ChangedClassFileError(
             f"{first}{more} {what}; move {'them' if many else 'it'} away first")
-
-
-class AnswerKey:
-    """``answer-key.xlsx`` being written: header rows (defined name[index], sheet!cell,
-    quantity), then one row per student (id, name, file, variant id, expected answers).
-
-    openpyxl's write-only mode streams each row out as it is added, so a class run
-    writes the key while the workers still build exercises; roster text goes in as text.
-    """
-
-    def __init__(self, schema: Sequence[dict]) -> None:
-        from openpyxl import Workbook
-        from openpyxl.styles import Font
-
-        from .reproducible import in_memory_rows
-
-        self.schema = schema
-        self._wb = Workbook(write_only=True)
-        self._ws = self._wb.create_sheet("Answer key")
-        in_memory_rows(self._ws)  # no partial key in the system's temporary folder
-        self._ws.freeze_panes = "E4"
-        bold = Font(bold=True)
-        names, cells, kinds = [], [], []
-        for item in schema:
-            single = item["indices"] == [0] and len(item["cells"]) == 1
-            for i, address in zip(item["indices"], item["cells"], strict=True):
-                names.append(item["name"] if single else f"{item['name']}[{i}]")
-                cells.append(f"{item['sheet']}!{address}")
-                kinds.append(item["quantity"])
-        self._ws.append([self._text(h, bold) for h in ("id", "name", "file", "variant_id")]
-                        + [self._text(n, bold) for n in names])
-        for label, row in (("cell", cells), ("quantity", kinds)):
-            self._ws.append([self._text("")] * 3 + [self._text(label)]
-                            + [self._text(v) for v in row])
-
-    def _text(self, value: str, font=None):
-        from openpyxl.cell import WriteOnlyCell
-
-        from .textcells import write_text
-
-        cell = write_text(WriteOnlyCell(self._ws), value)
-        if font is not None:
-            cell.font = font
-        return cell
-
-    def add(self, member: ClassMember, expected: dict) -> None:
-        values: list = [self._text(member.student.id), self._text(member.student.name),
-                        self._text(member.path.name), self._text(member.variant.variant_id)]
-        for item in self.schema:
-            values.extend(expected[item["name"]])
-        self._ws.append(values)
-
-    def save(self, path: Path, *, force: bool = False) -> Path:
-        from .reproducible import save_workbook_reproducibly
-
-        return save_workbook_reproducibly(self._wb, path, force=force)
-
-    def discard(self) -> None:
-        """Abandon a key whose class run failed: end its row stream (held in memory)."""
-        with contextlib.suppress(Exception):
-            self._ws.close()
 
 
 def write_answer_key(path: Path, schema: Sequence[dict], rows: Sequence[tuple[ClassMember, dict]],
@@ -353,7 +300,6 @@ def make_class(
     RosterError, TemplateError, OutputExistsError, OutputFolderError,
     ClassSeedMismatchError, ChangedClassFileError
     """
-    from .atomic import atomic_write_text
     from .parallel import process_map
     from .progress import Progress
     from .safe_paths import student_file_name, unique_paths
@@ -384,7 +330,7 @@ def make_class(
             for student, path in zip(students, paths, strict=True)]
     members: list[ClassMember] = []
     answer_key: AnswerKey | None = None
-    manifest_students = []
+    manifest_students = _StudentEntries()
     schema: list[dict] | None = None
     fingerprint_names: list[str] = []
     from . import build as _warm  # noqa: F401  (imported before the workers fork: they start warm)
@@ -420,18 +366,59 @@ def make_class(
             answer_key.discard()
         raise
     (answer_key or AnswerKey([])).save(key_path, force=force)
+    del answer_key
     manifest = {
         "format": MANIFEST_FORMAT, "format_version": 1, "tool_version": tool_version(),
         "class_seed": class_seed, "lang": lang,
         "template": {"path": str(template_path), "sha256": _sha256(template_path)},
         "roster": {"path": str(roster), "sha256": _sha256(Path(roster))},
         "answer_key": ANSWER_KEY_NAME, "fingerprint_names": fingerprint_names,
-        "answers": schema or [], "students": manifest_students,
+        "answers": schema or [], "students": _StudentEntries.PLACE,
         "rubric": rubric.to_dict(),
     }
-    atomic_write_text(manifest_path, json.dumps(manifest, ensure_ascii=False, indent=1) + "\n",
-                      force=force)
+    manifest_students.write(manifest_path, manifest, force=force)
     return ClassResult(out, members, key_path, manifest_path, class_seed)
+
+
+class _StudentEntries:
+    """The students of ``manifest.json`` as the class run meets them: each entry one line
+    of compact JSON, deflated in memory at once (about 5 kB a student), so a class holds
+    neither its entries as objects nor the manifest's text.  The manifest stays one JSON
+    document: its other fields indented as before, one line per student."""
+
+    PLACE = "\x00students\x00"
+    """Stands for the students' list in the manifest `write` is given."""
+
+    def __init__(self) -> None:
+        self._deflate = zlib.compressobj(1)
+        self._out = io.BytesIO()
+        self.count = 0
+
+    def append(self, entry: dict) -> None:
+        line = json.dumps(entry, ensure_ascii=False, separators=(",", ":"))
+        self._out.write(self._deflate.compress(f"{',' if self.count else ''}\n  {line}".encode()))
+        self.count += 1
+
+    def write(self, path: Path, manifest: dict, *, force: bool) -> Path:
+        """Write ``manifest`` (its students' list being `PLACE`) to ``path`` atomically."""
+        from .atomic import atomic_write
+
+        text = json.dumps(manifest, ensure_ascii=False, indent=1) + "\n"
+        head, place, tail = text.partition(json.dumps(self.PLACE))
+        if not place:
+            raise ValueError("the manifest has no place for its students")
+        self._out.write(self._deflate.flush())
+        compressed = self._out.getbuffer()
+        inflate = zlib.decompressobj()
+        with atomic_write(path, force=force) as tmp, open(tmp, "wb") as handle:
+            handle.write(f"{head}[".encode())
+            step = 1 << 20
+            for start in range(0, len(compressed), step):
+                handle.write(inflate.decompress(compressed[start:start + step]))
+            handle.write(inflate.flush())
+            handle.write(f"{chr(10) + ' ' if self.count else ''}]{tail}".encode())
+        compressed.release()
+        return path
 
 
 def _identity(student: Student, variant: Variant, class_seed: int) -> dict[str, str]:

@@ -50,6 +50,8 @@ __all__ = [
     "workbook_bytes",
     "save_workbook_reproducibly",
     "in_memory_rows",
+    "reproducible_archive",
+    "stream_part",
 ]
 
 DEFAULT_TIMESTAMP = dt.datetime(2008, 6, 6, 0, 0, 0, tzinfo=dt.UTC)
@@ -206,6 +208,22 @@ def in_memory_rows(ws) -> None:
     if ws._writer is None:
         ws._writer = WorksheetWriter(ws, out=io.BytesIO())
         ws._writer.write_top()
+
+
+def reproducible_archive(file, timestamp: dt.datetime | None = None) -> _FixedTimeZip:
+    """A zip to write into ``file`` whose members get what `workbook_bytes` gives its own
+    (one date-time, mode 0644, deflate at the fixed level): add whole parts with its
+    ``add_finished``, a part written piece by piece with `stream_part`."""
+    stamp = reproducible_timestamp() if timestamp is None else timestamp
+    return _FixedTimeZip(file, _zip_date_time(stamp))
+
+
+def stream_part(archive: _FixedTimeZip, name: str):
+    """A writable stream for the part ``name`` of a `reproducible_archive`, compressed as
+    it is written (its bytes are those ``add_finished`` would give the whole part)."""
+    member = archive._member(name)
+    member._compresslevel = _COMPRESS_LEVEL
+    return archive.open(member, "w")
 
 
 def clean_properties(wb: Workbook) -> None:

@@ -101,6 +101,27 @@ def test_the_manifest_records_each_exercise_as_written(tmp_path):
         assert student["sha256"] == hashlib.sha256(data).hexdigest()
 
 
+def test_the_manifest_is_one_document_with_a_line_per_student(tmp_path):
+    # Written as the students arrive (one compact line each), the manifest is still the
+    # one JSON document the whole dump gives: the same fields, numbers and text.
+    result = _make(tmp_path, "id;name\n1;Jiří \"Nováček\"\n2;=1+1\n3;tab\there\n", seed=5)
+    text = result.manifest.read_text(encoding="utf-8")
+    manifest = json.loads(text)
+    lines = text.splitlines()
+    start = lines.index(' "students": [')
+    assert lines[start + 4] == " ],"
+    for n, (line, member) in enumerate(zip(lines[start + 1:start + 4], result.members,
+                                           strict=True)):
+        entry = json.loads(line.strip().rstrip(","))
+        assert entry == manifest["students"][n] and entry["name"] == member.student.name
+        variant = draw_variant(load_class_template(CLASS_TEMPLATE), 5, member.student.id)
+        core = solve(variant.scenario)
+        assert entry["expected"]["dk_8"] == core.swings[8].compensation.table.dk.tolist()
+    whole = json.dumps(manifest, ensure_ascii=False, indent=1).splitlines()
+    assert lines[:start] == whole[:start]  # the other fields as before
+    assert lines[start + 5:] == whole[whole.index(" ],", start) + 1:]
+
+
 def test_without_force_the_refusal_counts_the_existing_files(tmp_path):
     _make(tmp_path, "id,name\n1,A\n2,B\n3,C\n")
     with pytest.raises(OutputExistsError, match=r"1-A\.xlsx and 4 more files exist; .*--force"):
