@@ -109,7 +109,7 @@ def load_key(path: str | Path) -> ClassKey:
     if path.is_dir():
         path = path / MANIFEST_NAME
     try:
-        data = json.loads(path.read_text(encoding="utf-8"), object_hook=_compact_expected)
+        data = _read_manifest(path)
     except FileNotFoundError:
         raise KeyFileError(f"{path}: class key not found; give DIR/manifest.json") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
@@ -143,6 +143,43 @@ def load_key(path: str | Path) -> ClassKey:
                     tuple(data.get("fingerprint_names", ())), students,
                     str(data.get("answer_key", "")),
                     lang if lang in LANGUAGES else "en", rubric)
+
+
+_STUDENTS_LINE = ' "students": [\n'
+
+
+def _read_manifest(path: Path) -> object:
+    """The parsed manifest: line by line where it is laid out as class runs write it (its
+    students' list opened on a line of its own, one student a line), so a large class is
+    never held as one text; any other layout (an earlier run's, a hand edit) whole."""
+    with open(path, encoding="utf-8") as handle:
+        head = []
+        for line in handle:
+            head.append(line)
+            if line == _STUDENTS_LINE:
+                break
+        else:
+            return json.loads("".join(head), object_hook=_compact_expected)
+        students, more, rest = [], True, ""
+        for line in handle:
+            if line.startswith(" ]"):
+                rest = line + handle.read()
+                break
+            entry = line.strip()
+            if not (more and entry.startswith("{")):
+                break
+            more = entry.endswith(",")
+            try:
+                students.append(json.loads(entry.removesuffix(","),
+                                           object_hook=_compact_expected))
+            except json.JSONDecodeError:
+                break
+        if rest and not more:
+            data = json.loads("".join(head) + rest, object_hook=_compact_expected)
+            if isinstance(data, dict) and data.get("students") == []:
+                data["students"] = students
+                return data
+    return json.loads(path.read_text(encoding="utf-8"), object_hook=_compact_expected)
 
 
 def _compact_expected(obj: dict) -> dict:

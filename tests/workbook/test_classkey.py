@@ -68,3 +68,25 @@ def test_an_expected_value_that_is_no_finite_number_is_still_refused(klass, tmp_
         return
     with pytest.raises(KeyFileError, match=r"students\[1\]\.expected\.dk_8"):
         load_key(edited)
+
+
+def test_a_manifest_read_line_by_line_is_still_held_to_json(klass, tmp_path):
+    # The students are read a line at a time; the document must still be valid JSON.
+    lines = klass.manifest.read_text(encoding="utf-8").splitlines(keepends=True)
+    first = lines.index(' "students": [\n') + 1
+    assert lines[first].startswith('  {"id":"1"') and lines[first].endswith("},\n")
+    no_comma = tmp_path / "no-comma.json"
+    no_comma.write_text("".join(lines[:first] + [lines[first].replace("},\n", "}\n")]
+                                + lines[first + 1:]), encoding="utf-8")
+    with pytest.raises(KeyFileError, match="not a readable class key"):
+        load_key(no_comma)
+    # One student over two lines, and a students' list given twice: read whole, as JSON says.
+    split = tmp_path / "split.json"
+    split.write_text("".join(lines[:first] + [lines[first].replace('"name"', '\n"name"')]
+                             + lines[first + 1:]), encoding="utf-8")
+    assert [s.id for s in load_key(split).students] == ["1", "2", "3"]
+    twice = tmp_path / "twice.json"
+    text = klass.manifest.read_text(encoding="utf-8")
+    last = json.dumps([json.loads(text)["students"][2]], separators=(",", ":"))
+    twice.write_text(text.rstrip().removesuffix("}") + f',"students":{last}}}\n', encoding="utf-8")
+    assert [s.id for s in load_key(twice).students] == ["3"]
