@@ -58,10 +58,22 @@ def _peak_mb() -> float:
     return max(own, children) / 1024  # kB on Linux
 
 
+def _cpu_seconds() -> float:
+    """CPU time of this process and of its finished workers (a class run joins its pool)."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+_CPU: dict[int, float] = {}
+"""Class size → CPU seconds of its run (what other load on a shared machine changes less)."""
+
+
 def _class(tmp: Path, n: int, workers: int | None) -> float:
     roster = write_roster(tmp / f"roster-{n}.csv", n)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), _cpu_seconds()
     make_class(roster, TEMPLATE, tmp / f"class-{n}", seed=1, quiet=True, workers=workers)
+    _CPU[n] = _cpu_seconds() - cpu
     return time.perf_counter() - start
 
 
@@ -156,6 +168,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"class of {args.large}: {t_large:6.2f} s   peak memory {peak_large:.0f} MB   "
               f"({scale:.2f}× the class of {n}; target ≤ {target:.0f}× ± 10 %: "
               f"{'OK' if ok else 'OVER'})")
+        print(f"  CPU time, this process and its workers: {_CPU[args.large]:.1f} s against "
+              f"{_CPU[n]:.1f} s ({_CPU[args.large] / _CPU[n]:.2f}×)")
         print(f"  its key loaded (load_key): {key_memory[0]:.0f} MB held, "
               f"{key_memory[1]:.0f} MB at the peak")
     return 0
