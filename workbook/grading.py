@@ -1,7 +1,8 @@
 """Grading one answer: the tolerance by kind of quantity, and right / wrong / missing.
 
 A found value is *right* when it lies within the tolerance of its kind of quantity
-(`TOLERANCES`, justified in ``docs/teaching-guide.md``), *wrong* otherwise, and
+(`TOLERANCES`, justified in ``docs/teaching-guide.md``; the kind is the one its ledger
+quantity has in `workbook.quantities.QUANTITIES`), *wrong* otherwise, and
 *missing* when it is no number at all: empty, text, a logical value, or an error value
 such as ``#DIV/0!`` (the reason says which).
 """
@@ -14,11 +15,14 @@ from typing import Any
 
 from openpyxl.cell.cell import Cell
 
+from .quantities import Quantity, is_quantity, quantity_named
+
 __all__ = [
     "Tolerance",
     "TOLERANCES",
     "ERROR_VALUES",
     "Expectation",
+    "quantity_of",
     "quantity_kind",
     "tolerance_for",
     "grade_value",
@@ -42,7 +46,7 @@ TOLERANCES: dict[str, Tolerance] = {
     "coefficient": Tolerance(5e-6, 0.0,
                              "trendline coefficients: 6 significant digits, what the chart's "
                              "trendline equation shows; engines' LINEST agree to 1e-9; plus a "
-                             "floor per power (see tolerance_for)"),
+                             "floor per basis function (see tolerance_for)"),
     "metric": Tolerance(1e-3, 1e-9,
                         "δc, variance, σ, η: 1e-3 relative; N = 24 instead of 25 is 4 % off"),
     "unit": Tolerance(0.0, 5e-6,
@@ -53,26 +57,9 @@ TOLERANCES: dict[str, Tolerance] = {
 }
 """The grading tolerances by kind of quantity (docs/teaching-guide.md justifies them)."""
 
-_KIND_BY_PREFIX = {
-    "psi": "angle", "delta": "angle", "K": "angle", "y": "angle", "L": "angle", "dk": "angle",
-    "dk2": "angle_squared", "coef": "coefficient", "total_error": "metric",
-    "variance": "metric", "std_dev": "metric", "efficiency": "metric",
-    "efficiency_printed": "metric", "residual_rms": "metric", "residual_max": "metric",
-    "deviation_std": "metric", "reduction": "metric",
-}
-_KIND_BY_QUANTITY = {
-    "heading": "angle", "deviation": "angle", "angle": "angle", "residual": "angle",
-    "attitude": "angle", "matrix": "unit", "field": "physical", "voltage": "physical",
-    "sensitivity": "physical", "acceleration": "physical",
-    "reading": "angle", "correction": "angle", "residual_squared": "angle_squared",
-    "residual_sq": "angle_squared", "deviation_squared": "angle_squared", "percent": "metric",
-    "coefficient": "coefficient", "metric": "metric", "total_error": "metric",
-    "variance": "metric", "std_dev": "metric", "efficiency": "metric",
-}
-# A coefficient of power k is also right when its contribution c·ψ^k at ψ = 360° is
-# within this many degrees (covers the unused powers, whose expected value is 0).
+# A coefficient is also right when its contribution c·f(ψ) is within this many degrees
+# wherever ψ lies on the swing (covers the unused powers, whose expected value is 0).
 _COEFFICIENT_FLOOR_DEG = 1e-6
-_N_COEFFICIENTS = 7
 
 ERROR_VALUES = ("#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/A",
                 "#GETTING_DATA", "#SPILL!", "#CALC!", "#FIELD!", "#BLOCKED!", "#UNKNOWN!")
@@ -94,22 +81,34 @@ class Expectation:
     """The key's formula of the cell ('' when unknown): what follow-through evaluates."""
 
 
+def quantity_of(name: str, quantity: str) -> Quantity | None:
+    """The `Quantity` of an answer: the one its ledger entry names.  A key of an older
+    version may carry a quantity no longer in `QUANTITIES` (or none): then the quantity
+    the swing sheet's spec gives its defined name (``dk2_24`` → the δk² column), else
+    None."""
+    if is_quantity(quantity):
+        return quantity_named(quantity)
+    from .sheets.swing import quantity_of_name
+
+    spec = quantity_of_name(name)
+    return quantity_named(spec) if spec else None
+
+
 def quantity_kind(name: str, quantity: str) -> str:
-    """The kind of quantity (a key of `TOLERANCES`) of an answer, by its defined name's
-    prefix (``dk2_24`` → 'angle_squared'), else by its ledger quantity."""
-    prefix = name.rsplit("_", 1)[0] if name.rsplit("_", 1)[-1].isdigit() else name
-    return _KIND_BY_PREFIX.get(prefix) or _KIND_BY_QUANTITY.get(quantity, "other")
+    """The kind of quantity (a key of `TOLERANCES`) of an answer (`quantity_of`)."""
+    found = quantity_of(name, quantity)
+    return found.kind if found else "other"
 
 
 def tolerance_for(name: str, index: int = 0, quantity: str = "") -> Tolerance:
-    """The tolerance of one answer, by its defined name's prefix (``dk2_24`` → δk²), else
-    by its ledger quantity.  A coefficient (``coef_N``, x⁶ first) gets an absolute floor
-    of 1e-6° / 360^k for power k = 6 − index."""
-    kind = quantity_kind(name, quantity)
-    tol = TOLERANCES[kind]
-    if kind == "coefficient":
-        power = _N_COEFFICIENTS - 1 - index
-        return Tolerance(tol.rel, _COEFFICIENT_FLOOR_DEG / 360.0**power, tol.why)
+    """The tolerance of one answer, by the kind of its quantity (`quantity_of`).  A
+    coefficient at ``index`` gets an absolute floor of 1e-6° over the largest value its
+    basis function reaches on a swing (`Quantity.basis_max`): 1e-6° / 360^k for the
+    trendline's ψ^k, 1e-6° for a harmonic or Chebyshev term."""
+    found = quantity_of(name, quantity)
+    tol = TOLERANCES[found.kind if found else "other"]
+    if found is not None and found.kind == "coefficient":
+        return Tolerance(tol.rel, _COEFFICIENT_FLOOR_DEG / found.basis_max(index), tol.why)
     return tol
 
 

@@ -26,12 +26,19 @@ from compass.solve import Results
 from . import styles
 from .i18n import equation_text, label
 from .ledger import Ledger, LedgerEntry
+from .quantities import is_quantity, quantity_named
 from .recording import RecordingWorkbook, RecordingWorksheet
 from .textcells import write_text
 
-__all__ = ["MODES", "BuildContext", "Sheet", "absolute", "cell_ref"]
+__all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
+           "cell_ref"]
 
 MODES = ("solution", "exercise")
+
+ANSWER, GIVEN, COMPUTED = "answer", "given", "computed"
+ROLES = (ANSWER, GIVEN, COMPUTED)
+"""What a registered cell is to a student: an answer to fill in, given data (the
+measured δ), or computed (a check or cross-reference that keeps its formula)."""
 
 
 def absolute(ref: str) -> str:
@@ -170,58 +177,71 @@ class Sheet:
 
     # -- registered formulas -----------------------------------------------------------
     def formula(self, ref: str, formula: str, expected: float | str, *, quantity: str,
-                equation: str = "", name: str = "", index: int = 0, answer: bool = True,
-                kind: str = "general", given: bool = False) -> LedgerEntry:
+                equation: str = "", name: str = "", index: int = 0, role: str = ANSWER,
+                kind: str = "general") -> LedgerEntry:
         """Write ``formula`` at ``ref`` and register its ledger entry.
 
-        In exercise mode an ``answer`` cell stays empty (marked "fill in"); a ``given``
-        cell (the measured data) holds its expected value as a plain number.  A cell is
-        one or the other (or neither: a check or cross-reference), never both.
+        ``role`` (`ROLES`) says what the cell is to a student: an ``'answer'`` stays
+        empty in an exercise (marked "fill in"); a ``'given'`` cell (the measured data)
+        holds its expected value there as a plain number; a ``'computed'`` one (a check,
+        a cross-reference) keeps its formula.  ``quantity`` is one of
+        `workbook.quantities.QUANTITIES`.
         """
-        if given and answer:
-            raise ValueError(f"{self.title}!{ref}: a given cell is not an answer; pass "
-                             "answer=False with given=True")
-        entry = LedgerEntry(self.title, ref, name, index, formula, _plain(expected),
-                            quantity, equation, answer)
+        entry = self._entry(ref, name, index, formula, expected, quantity, equation, role)
         self.ctx.ledger.add(entry)
-        if given and name:
+        if role == GIVEN and name:
             self.ctx.ledger.declare_given(name)
         cell = self.cell(ref)
-        if self.ctx.exercise and answer:
+        if self.ctx.exercise and role == ANSWER:
             style = styles.ANSWER
-        elif self.ctx.exercise and given:
-            cell.value = _plain(expected)
+        elif self.ctx.exercise and role == GIVEN:
+            cell.value = entry.expected
             style = styles.GIVEN
         else:
             cell.value = formula
             self.cache(ref, entry.expected)
-            style = styles.GIVEN if given else styles.FORMULA
+            style = styles.GIVEN if role == GIVEN else styles.FORMULA
         self.ctx.style(cell, style, styles.FORMATS[kind])
         return entry
+
+    def _entry(self, ref: str, name: str, index: int, formula: str, expected,
+               quantity: str, equation: str, role: str) -> LedgerEntry:
+        """The ledger entry of one cell, its role and quantity checked."""
+        if role not in ROLES:
+            raise ValueError(f"{self.title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
+        if not is_quantity(quantity):
+            quantity_named(quantity)  # raises, naming the closed set
+        return LedgerEntry(self.title, ref, name, index, formula, _plain(expected), quantity,
+                           equation, role == ANSWER)
 
     def cache(self, ref: str, value: object) -> None:
         """Record ``value`` as the cached value of the formula at ``ref``."""
         self.ctx.cached.setdefault(self.title, {})[ref] = value
 
     def array(self, ref: str, formula: str, expected, *, quantity: str, equation: str = "",
-              name: str = "", answer: bool = True, kind: str = "general",
+              name: str = "", role: str = ANSWER, kind: str = "general",
               first_index: int = 0) -> list[LedgerEntry]:
         """Write a legacy (CSE) array formula over ``ref`` and register every cell of it.
 
         ``expected`` has the range's shape (rows × columns; a 1-D sequence fills a row or
         a column).  Entries are indexed row by row from ``first_index``, as a defined name
-        over ``ref`` (or over a larger range ending with it) reads.
+        over ``ref`` (or over a larger range ending with it) reads.  ``role`` is
+        ``'answer'`` or ``'computed'`` (`formula`); given data are no array formula.
         """
+        if role == GIVEN:
+            raise ValueError(f"{self.title}!{ref}: an array formula is an answer or computed, "
+                             "not given data")
         min_col, min_row, max_col, max_row = range_boundaries(ref)
         rows, cols = max_row - min_row + 1, max_col - min_col + 1
         values = np.asarray(expected, dtype=float).reshape(rows, cols)
         entries = []
+        answer = role == ANSWER
         written = not (self.ctx.exercise and answer)
         for r in range(rows):
             for c in range(cols):
                 address = cell_ref(min_col + c, min_row + r)
-                entry = LedgerEntry(self.title, address, name, first_index + r * cols + c, formula,
-                                    float(values[r, c]), quantity, equation, answer)
+                entry = self._entry(address, name, first_index + r * cols + c, formula,
+                                    float(values[r, c]), quantity, equation, role)
                 self.ctx.ledger.add(entry)
                 entries.append(entry)
                 if written:

@@ -34,8 +34,9 @@ class LedgerEntry:
     index       : its 0-based position inside that name's range (0 for single cells)
     formula     : the formula written there ('=C7-D7')
     expected    : the core's value (float), or a text the cell must show
-    quantity    : what kind of number it is ('heading', 'deviation', 'coefficient', …);
-                  verify chooses the grading tolerance by it
+    quantity    : what number it is, a name of `workbook.quantities.QUANTITIES`
+                  ('heading', 'residual_sq', 'coefficient', …; `workbook.layout.Sheet`
+                  refuses any other); grading takes the tolerance from it
     equation    : the thesis equation it implements ('6.9'), or ''
     answer      : True if a student must fill this cell in an exercise
     """

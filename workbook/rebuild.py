@@ -1,9 +1,11 @@
 """What the core expects of a workbook checked without a class key.
 
-With its Parameters sheet (dev_A … dev_G, pi_used, …, read by defined name) the
-scenario is rebuilt (`scenario_from_parameters`) and built again, and the ledger of
-that build gives the answers.  An exercise hides its deviation coefficients, so its
-answers are recomputed by the core from the file's own ψ and δ columns.
+With its Parameters sheet (dev_A … dev_G, pi_used, …, read by defined name as
+`workbook.sheets.parameters.PARAMETERS` lists them) the scenario is rebuilt
+(`scenario_from_parameters`) and built again, and the ledger of that build gives the
+answers.  An exercise hides its deviation coefficients, so its
+answers are recomputed by the core from the file's own ψ and δ columns, named and
+graded as `workbook.sheets.swing`'s spec (`TABLE`, `COEFFICIENTS`, `METRICS`) says.
 """
 
 from __future__ import annotations
@@ -14,6 +16,9 @@ from openpyxl.workbook.workbook import Workbook
 
 from .errors import SubmissionError
 from .grading import Expectation
+from .quantities import TRENDLINE_DEGREE
+from .sheets.parameters import PARAMETER_NAMES, PARAMETERS
+from .sheets.swing import COEFFICIENTS, METRICS, TABLE, THESIS_METRICS
 from .submission import named_cells, named_value
 
 __all__ = [
@@ -22,19 +27,6 @@ __all__ = [
 ]
 
 
-# Parameters sheet name → (template section, key); see workbook/sheets/parameters.py.
-_PARAMETERS = {
-    **{f"dev_{k}": ("deviation", k) for k in "ABCDEFG"},
-    "pi_used": ("deviation", "pi"), "order": ("swing", "order"),
-    "noise_std": ("swing", "noise_std_deg"), "noise_seed": ("swing", "seed"),
-    "field_total": ("field", "total_A_per_m"), "inclination": ("field", "inclination_deg"),
-    "declination": ("field", "declination_deg"), "supply_V": ("sensor", "supply_V"),
-    "sensitivity": ("sensor", "sensitivity_mV_per_V_per_kA_per_m"),
-    "scu_gain": ("sensor", "scu_gain"), "az_heading_set": ("azimuth", "heading_deg"),
-    "az_pitch_set": ("azimuth", "pitch_deg"), "az_roll_set": ("azimuth", "roll_deg"),
-    "gravity": ("azimuth", "g"),
-}
-_TRIPLES = {"offsets_mV_per_V": "offset_", "relative_sensitivity": "rel_sens_"}
 _INTEGER_KEYS = {"order", "seed"}
 _MAX_HEADINGS = 360
 
@@ -60,20 +52,23 @@ def scenario_from_parameters(wb: Workbook, path: Path):
     from compass.errors import CompassError
     from compass.scenario import parse_scenario
 
-    values = {name: named_value(wb, name) for name in _PARAMETERS}
+    values = {p.name: named_value(wb, p.name) for p in PARAMETERS}
     if any(not isinstance(values[f"dev_{k}"], int | float) or isinstance(values[f"dev_{k}"], bool)
            for k in "ABCDEFG"):
         return None
     data: dict[str, dict] = {"scenario": {"name": path.stem or "submission"}}
-    for name, (section, key) in _PARAMETERS.items():
-        value = values[name]
+    triples: dict[str, list] = {}
+    for parameter in PARAMETERS:
+        value = values[parameter.name]
+        if parameter.axis is not None:
+            triples.setdefault(parameter.key, []).append(value)
+            continue
         if value is None:
             continue
-        if key in _INTEGER_KEYS and isinstance(value, float) and value.is_integer():
+        if parameter.key in _INTEGER_KEYS and isinstance(value, float) and value.is_integer():
             value = int(value)
-        data.setdefault(section, {})[key] = value
-    for key, prefix in _TRIPLES.items():
-        triple = [named_value(wb, prefix + axis) for axis in "xyz"]
+        data.setdefault(parameter.section, {})[parameter.key] = value
+    for key, triple in triples.items():
         if all(v is not None for v in triple):
             data.setdefault("sensor", {})[key] = triple
     counts = _swing_counts(wb)
@@ -109,15 +104,19 @@ def _expectations_from_data(wb: Workbook, path: Path) -> list[Expectation]:
         except CompassError as exc:
             raise SubmissionError(f"{path.name}: the {n}-heading swing cannot be "
                                   f"compensated ({exc})") from None
-        for column in ("K", "y", "L", "dk", "dk2"):
-            for i, value in enumerate(comp.table.column(column)):
-                out.append(Expectation(f"{column}_{n}", i, column, float(value)))
+        for column in TABLE:
+            if column.role != "answer":
+                continue
+            for i, value in enumerate(comp.table.column(column.stem)):
+                out.append(Expectation(f"{column.stem}_{n}", i, column.quantity, float(value)))
         padded = comp.coefficients_x6_first()
-        for i in range(6 - comp.order_used, 7):
-            out.append(Expectation(f"coef_{n}", i, "coefficient", float(padded[i])))
-        for metric in ("total_error", "variance", "std_dev", "efficiency"):
-            out.append(Expectation(f"{metric}_{n}", 0, metric,
-                                   float(getattr(comp.thesis, metric))))
+        for i in range(TRENDLINE_DEGREE - comp.order_used, TRENDLINE_DEGREE + 1):
+            out.append(Expectation(f"{COEFFICIENTS.stem}_{n}", i, COEFFICIENTS.quantity,
+                                   float(padded[i])))
+        for metric in METRICS:
+            if metric.stem in THESIS_METRICS:
+                out.append(Expectation(f"{metric.stem}_{n}", 0, metric.quantity,
+                                       metric.value(comp)))
     if not out:
         raise SubmissionError(f"{path.name}: no swing (defined names psi_N, delta_N) to check; "
                               "is it a compass-workbook workbook?")
@@ -138,7 +137,7 @@ def expectations_from_workbook(wb: Workbook, path: Path) -> tuple[list[Expectati
     from .build import build_workbook
 
     built = build_workbook(scenario, mode="solution")
-    parameters = set(_PARAMETERS) | {p + a for p in _TRIPLES.values() for a in "xyz"}
+    parameters = set(PARAMETER_NAMES)
     out = [Expectation(e.name, e.index, e.quantity, e.expected, e.sheet, e.cell, e.equation,
                        e.formula)
            for e in built.ledger

@@ -203,7 +203,7 @@ def test_sheet_registry_takes_a_new_sheet_in_one_line(scenario):
     def build_extra(ctx):
         sheet = ctx.new_sheet("extra", "Extra")
         sheet.formula("A1", "=efficiency_24", ctx.results.swings[24].compensation.thesis.efficiency,
-                      quantity="efficiency", answer=False)
+                      quantity="efficiency", role="computed")
 
     sheets = with_sheet(build_extra)
     built: BuiltWorkbook = build_workbook(scenario, sheets=sheets)
@@ -228,15 +228,27 @@ def test_a_place_and_date_template_says_where_the_field_came_from(tmp_path):
     assert scenario.field.model in note and "49.2000°" in note and "2026-12-12" in note
 
 
-def test_a_cell_is_given_or_an_answer_never_both(scenario):
+def test_a_cell_has_one_role_and_a_quantity_of_the_closed_set(scenario):
     from workbook.layout import BuildContext, Sheet
     from workbook.ledger import Ledger
     from workbook.styles import register_styles
 
     wb = openpyxl.Workbook()
     register_styles(wb)
-    ctx = BuildContext(wb, Ledger(), None)
+    ctx = BuildContext(wb, Ledger(), None, mode="exercise")
     sheet = Sheet(ctx, wb.active)
-    with pytest.raises(ValueError, match="a given cell is not an answer"):
-        sheet.formula("A1", "=1", 1.0, quantity="deviation", given=True)
-    assert sheet.formula("A2", "=1", 1.0, quantity="deviation", given=True, answer=False)
+    with pytest.raises(ValueError, match="role 'both' is none of answer, given, computed"):
+        sheet.formula("A1", "=1", 1.0, quantity="deviation", role="both")
+    with pytest.raises(ValueError, match="unknown quantity 'residual_squared'"):
+        sheet.formula("A1", "=1", 1.0, quantity="residual_squared")
+    with pytest.raises(ValueError, match="an array formula is an answer or computed"):
+        sheet.array("C1:C2", "={1;2}", [1.0, 2.0], quantity="deviation", role="given")
+    assert len(ctx.ledger) == 0  # a refused cell leaves no entry behind
+    given = sheet.formula("A2", "=1", 1.5, quantity="deviation", name="d", role="given")
+    answer = sheet.formula("A3", "=A2*2", 3.0, quantity="deviation", role="answer")
+    computed = sheet.formula("A4", "=A2", 1.5, quantity="deviation", role="computed")
+    # in an exercise: the given cell holds its value, the answer is empty, the check
+    # keeps its formula; only the answer is one in the ledger, only the given is declared
+    assert [wb.active[r].value for r in ("A2", "A3", "A4")] == [1.5, None, "=A2"]
+    assert (given.answer, answer.answer, computed.answer) == (False, True, False)
+    assert ctx.ledger.given_names == ("d",)

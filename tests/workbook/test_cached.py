@@ -36,9 +36,9 @@ def test_a_sheet_written_through_layout_gets_its_cached_values_in_the_file():
     ctx = BuildContext(wb, Ledger(), results=None)
     sheet = Sheet(ctx, wb.active)
     sheet.value("A1", 4.0)
-    sheet.formula("A2", "=A1*2", 8.0, quantity="test", answer=False)
+    sheet.formula("A2", "=A1*2", 8.0, quantity="count", role="computed")
     sheet.plain_formula("A3", '="x"&A1', cached="x4")
-    sheet.array("B1:B2", "=TRANSPOSE({1,2})", [1.0, 2.0], quantity="test", answer=False)
+    sheet.array("B1:B2", "=TRANSPOSE({1,2})", [1.0, 2.0], quantity="count", role="computed")
     assert isinstance(wb.active["B1"].value, ArrayFormula)
     values = openpyxl.load_workbook(io.BytesIO(workbook_bytes(wb, cached=ctx.cached)),
                                     data_only=True).active

@@ -103,16 +103,16 @@ def build_azimuth(ctx: BuildContext) -> None:
     # C·A is the identity whoever computes it: a check on the student's C and A, not an
     # answer (its label says what it must be).
     array_blocks = [
-        ("az.A", "A_matrix", "4.18", az.earth2body, "=MMULT(A_roll,A_pitch)", True),
-        ("az.C", "C_matrix", "4.19 (corr.)", az.body2earth, "=TRANSPOSE(A_matrix)", True),
+        ("az.A", "A_matrix", "4.18", az.earth2body, "=MMULT(A_roll,A_pitch)", "answer"),
+        ("az.C", "C_matrix", "4.19 (corr.)", az.body2earth, "=TRANSPOSE(A_matrix)", "answer"),
         ("az.CA", "CA_check", "4.19", az.inverse_check,
          '=IF(COUNT(C_matrix,A_matrix)<18,"",MMULT(C_matrix,A_matrix))' if ctx.exercise
-         else "=MMULT(C_matrix,A_matrix)", False),
+         else "=MMULT(C_matrix,A_matrix)", "computed"),
     ]  # in an exercise the check stays empty until both matrices are filled in
-    for key, name, equation, expected, formula, answer in array_blocks:
+    for key, name, equation, expected, formula, role in array_blocks:
         _matrix_label(sh, row, key, equation, name)
         sh.array(f"B{row}:D{row + 2}", formula, expected, quantity="matrix", equation=equation,
-                 name=name, kind="matrix", answer=answer)
+                 name=name, kind="matrix", role=role)
         ctx.define(name, ws, f"B{row}:D{row + 2}")
         row += 4
     sh.label(f"A{row}", "az.C_note", styles.NOTE)

@@ -43,7 +43,7 @@ _LINEST_ORDER = (4, 3, 2, 1, 0, 7, 6, 5, 8)
 
 
 def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str, quantity: str,
-            answer: bool = True, kind: str = "matrix") -> list[list[str]]:
+            role: str = "answer", kind: str = "matrix") -> list[list[str]]:
     """A 3×3 block of scalar formulas ``formula(i, j)`` from (col, top); returns its cells."""
     cells = []
     for i in range(3):
@@ -51,7 +51,7 @@ def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str, quan
         for j in range(3):
             ref = cell_ref(col + j, top + i)
             sh.formula(ref, formula(i, j), expected[i][j], quantity=quantity, name=name,
-                       index=3 * i + j, answer=answer, kind=kind)
+                       index=3 * i + j, role=role, kind=kind)
             row.append(absolute(ref))
         cells.append(row)
     sh.ctx.define(name, sh.ws, f"{cell_ref(col, top)}:{cell_ref(col + 2, top + 2)}")
@@ -75,7 +75,7 @@ def _samples(sh: Sheet, study, n: int) -> int:
                   x * x + y * y + z * z)
         for col, (formula, value) in enumerate(zip(design, values, strict=True), start=5):
             sh.formula(cell_ref(col, row), formula, value, quantity="field", index=i,
-                       name="cal_r" if col == 10 else f"cal_u{col - 4}", answer=False,
+                       name="cal_r" if col == 10 else f"cal_u{col - 4}", role="computed",
                        kind="field")
     for col, stem in ((2, "x"), (3, "y"), (4, "z"), *((4 + k, f"u{k}") for k in range(1, 6)),
                       (10, "r")):
@@ -153,7 +153,7 @@ def _square_root(sh: Sheet, study, top: int) -> int:
     for i in range(3):
         for j in range(3):
             sh.formula(cell_ref(2 + j, row + i), f"=INDEX(cal_A,{i + 1},{j + 1})", start[i, j],
-                       quantity="matrix", answer=False, kind="matrix")
+                       quantity="matrix", role="computed", kind="matrix")
             sh.value(cell_ref(6 + j, row + i), 1.0 if i == j else 0.0, styles.GIVEN, "matrix")
     y_prev = f"{cell_ref(2, row)}:{cell_ref(4, row + 2)}"
     z_prev = f"{cell_ref(6, row)}:{cell_ref(8, row + 2)}"
@@ -164,10 +164,10 @@ def _square_root(sh: Sheet, study, top: int) -> int:
         z_ref = f"{cell_ref(6, row)}:{cell_ref(8, row + 2)}"
         final = step == SQRT_ITERATIONS
         sh.array(y_ref, f"=({absolute(y_prev)}+MINVERSE({absolute(z_prev)}))/2", y,
-                 quantity="matrix", name="cal_Winv" if final else "", answer=False,
+                 quantity="matrix", name="cal_Winv" if final else "", role="computed",
                  kind="matrix")
         sh.array(z_ref, f"=({absolute(z_prev)}+MINVERSE({absolute(y_prev)}))/2", z,
-                 quantity="matrix", answer=False, kind="matrix")
+                 quantity="matrix", role="computed", kind="matrix")
         y_prev, z_prev = y_ref, z_ref
     ctx.define("cal_Winv", sh.ws, y_prev)
     sh.text(f"J{row}", ctx.t("cal.winv"), styles.EQUATION)
@@ -186,11 +186,11 @@ def _corrected(sh: Sheet, study, last: int) -> None:
         for i in range(3):
             terms = "+".join(f"{w[i][j]}*({b[j]}-{v[j]})" for j in range(3))
             sh.formula(cell_ref(11 + i, row), f"={terms}", corrected[n, i], quantity="field",
-                       name=f"cal_c{'xyz'[i]}", index=n, answer=False, kind="field")
+                       name=f"cal_c{'xyz'[i]}", index=n, role="computed", kind="field")
         sh.formula(f"N{row}", f"=SQRT(SUMSQ(K{row}:M{row}))", magnitude[n], quantity="field",
                    name="cal_mag", index=n, kind="field")
         sh.formula(f"O{row}", f"=N{row}^2-cal_B^2", magnitude[n] ** 2 - cal.field_strength**2,
-                   quantity="field", name="cal_res", index=n, answer=False, kind="field")
+                   quantity="field", name="cal_res", index=n, role="computed", kind="field")
     for col, name in ((11, "cal_cx"), (12, "cal_cy"), (13, "cal_cz"), (14, "cal_mag"),
                       (15, "cal_res")):
         sh.ctx.define(name, sh.ws, f"{cell_ref(col, _TOP)}:{cell_ref(col, last)}")
@@ -258,12 +258,12 @@ def _heading(sh: Sheet, study, top: int) -> int:
     sh.label(f"F{row}", "cal.H")
     sh.formula(f"G{row}", "=field_total*COS(RADIANS(inclination))",
                study.total * math.cos(math.radians(study.inclination_deg)),
-               quantity="field", name="cal_horizontal", answer=False, kind="field")
+               quantity="field", name="cal_horizontal", role="computed", kind="field")
     ctx.define("cal_horizontal", sh.ws, f"G{row}")
     sh.label(f"F{row + 1}", "cal.Z")
     sh.formula(f"G{row + 1}", "=field_total*SIN(RADIANS(inclination))",
                study.total * math.sin(math.radians(study.inclination_deg)),
-               quantity="field", name="cal_vertical", answer=False, kind="field")
+               quantity="field", name="cal_vertical", role="computed", kind="field")
     ctx.define("cal_vertical", sh.ws, f"G{row + 1}")
     row += 1
     sh.label(f"A{row}", "cal.true_soft")
@@ -287,26 +287,26 @@ def _heading(sh: Sheet, study, top: int) -> int:
     sh.array(f"D{first}:D{first + 4}",
              "=TRANSPOSE(LINEST(cal_swing_delta,SIN({1,1,2,2}*cal_swing_psi*PI()/180"
              "+{0,1,0,1}*PI()/2)))",
-             [coef[name] for name in "EDCBA"], quantity="coefficient", name="cal_harm",
-             answer=False, kind="metric")
+             [coef[name] for name in "EDCBA"], quantity="harmonic_coefficient", name="cal_harm",
+             role="computed", kind="metric")
     ctx.define("cal_harm", sh.ws, f"D{first}:D{first + 4}")
     for k, name in enumerate("EDCBA"):
         sh.text(f"E{first + k}", name, styles.EQUATION)
     grid = [
-        ("cal.swing_rms", "cal_swing_rms", study.swing_rms,
+        ("cal.swing_rms", "cal_swing_rms", "fit_rms", study.swing_rms,
          f"=SQRT(SUMSQ({_true_deviation(GRID_INDEX)}-{_swing_curve(GRID_INDEX)})/360)"),
-        ("cal.swing_max", "cal_swing_max", study.swing_max,
+        ("cal.swing_max", "cal_swing_max", "fit_max", study.swing_max,
          f"=MAX(ABS({_true_deviation(GRID_INDEX)}-{_swing_curve(GRID_INDEX)}))"),
-        ("cal.cal_rms", "cal_3d_rms", study.calibrated_rms,
+        ("cal.cal_rms", "cal_3d_rms", "fit_rms", study.calibrated_rms,
          f"=SQRT(SUMSQ({_calibrated_error(GRID_INDEX)})/360)"),
-        ("cal.cal_max", "cal_3d_max", study.calibrated_max,
+        ("cal.cal_max", "cal_3d_max", "fit_max", study.calibrated_max,
          f"=MAX(ABS({_calibrated_error(GRID_INDEX)}))"),
     ]
-    for i, (key, name, expected, formula) in enumerate(grid):
+    for i, (key, name, quantity, expected, formula) in enumerate(grid):
         r = first + 6 + i
         sh.label(f"D{r}", key)
-        sh.array(f"H{r}", formula, [expected], quantity="residual_rms", name=name,
-                 answer=False, kind="deg")
+        sh.array(f"H{r}", formula, [expected], quantity=quantity, name=name,
+                 role="computed", kind="deg")
         sh.text(f"I{r}", name, styles.EQUATION)
         ctx.define(name, sh.ws, f"H{r}")
     table = first + 11
@@ -316,11 +316,11 @@ def _heading(sh: Sheet, study, top: int) -> int:
         r = table + 1 + k
         sh.value(f"D{r}", g, styles.LABEL, "int")
         sh.formula(f"E{r}", f"={_true_deviation(f'$D{r}')}", study.true_deviation[g],
-                   quantity="deviation", answer=False, kind="deg")
+                   quantity="deviation", role="computed", kind="deg")
         sh.formula(f"F{r}", f"=$E{r}-{_swing_curve(f'$D{r}')}", study.swing_error[g],
-                   quantity="residual", answer=False, kind="deg")
+                   quantity="residual", role="computed", kind="deg")
         sh.formula(f"G{r}", f"={_calibrated_error(f'$D{r}')}", study.calibrated_error[g],
-                   quantity="residual", answer=False, kind="deg")
+                   quantity="residual", role="computed", kind="deg")
     return max(last, table + 12)
 
 

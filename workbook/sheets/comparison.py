@@ -9,9 +9,13 @@ from __future__ import annotations
 from .. import styles
 from ..layout import BuildContext, cell_ref
 from . import charts
-from .swing import POWERS, SwingLayout
+from .swing import METRICS, POWERS, SwingLayout
 
-__all__ = ["build_comparison"]
+__all__ = ["build_comparison", "COMPARED"]
+
+COMPARED = ("total_error", "variance", "std_dev", "efficiency", "residual_rms", "residual_max",
+            "reduction")
+"""The swing metrics (`workbook.sheets.swing.METRICS`) the table sets side by side."""
 
 
 def build_comparison(ctx: BuildContext) -> None:
@@ -20,15 +24,6 @@ def build_comparison(ctx: BuildContext) -> None:
     ws = sh.ws
     sh.label("A1", "compare.title", styles.TITLE)
     sh.label("A2", "compare.subtitle", styles.SUBTITLE)
-    metrics = [
-        ("total_error", "metric.total_error", "6.11", "metric"),
-        ("variance", "metric.variance", "6.12", "metric"),
-        ("std_dev", "metric.std_dev", "6.13", "metric"),
-        ("efficiency", "metric.efficiency", "6.14", "percent"),
-        ("residual_rms", "metric.residual_rms", "6.11 (corr.)", "metric"),
-        ("residual_max", "metric.residual_max", "6.5", "metric"),
-        ("reduction", "metric.reduction", "6.14 (corr.)", "percent"),
-    ]
     headers = [ctx.t("compare.quantity"), ctx.t("metric.equation")]
     headers += [ctx.t("compare.swing", n=n) for n in swings]
     sh.header(4, 1, headers)
@@ -38,24 +33,20 @@ def build_comparison(ctx: BuildContext) -> None:
     sh.text(f"B{row}", "", styles.EQUATION)
     for j, (n, result) in enumerate(swings.items()):
         sh.formula(cell_ref(3 + j, row), f"=COUNT(psi_{n})", float(len(result.swing.psi_deg)),
-                   quantity="count", answer=False, kind="int")
+                   quantity="count", role="computed", kind="int")
     row += 1
     sh.label(f"A{row}", "compare.order")
     sh.text(f"B{row}", ctx.eq("6.8"), styles.EQUATION)
     for j, (_, result) in enumerate(swings.items()):
         sh.value(cell_ref(3 + j, row), result.compensation.order_used, styles.GIVEN, "int")
     row += 1
-    for stem, key, equation, kind in metrics:
-        sh.label(f"A{row}", key)
-        sh.text(f"B{row}", ctx.eq(equation), styles.EQUATION)
+    for metric in (m for m in METRICS if m.stem in COMPARED):
+        sh.label(f"A{row}", f"metric.{metric.stem}")
+        sh.text(f"B{row}", ctx.eq(metric.equation), styles.EQUATION)
         for j, (n, result) in enumerate(swings.items()):
-            comp = result.compensation
-            expected = getattr(comp.thesis, stem, None)
-            if expected is None:
-                expected = getattr(comp.corrected, f"{stem}_percent" if stem == "reduction"
-                                   else stem)
-            sh.formula(cell_ref(3 + j, row), f"={stem}_{n}", expected, quantity=stem,
-                       equation=equation, answer=False, kind=kind)
+            sh.formula(cell_ref(3 + j, row), f"={metric.stem}_{n}",
+                       metric.value(result.compensation), quantity=metric.quantity,
+                       equation=metric.equation, role="computed", kind=metric.number_kind)
         row += 1
     row += 1
     sh.label(f"A{row}", "coef.title", styles.HEADER)
@@ -67,7 +58,7 @@ def build_comparison(ctx: BuildContext) -> None:
         for j, (n, result) in enumerate(swings.items()):
             sh.formula(cell_ref(3 + j, row), f"=INDEX(coef_{n},{k + 1})",
                        result.compensation.coefficients_x6_first()[k], quantity="coefficient",
-                       equation="6.8", answer=False, kind="coef")
+                       equation="6.8", role="computed", kind="coef")
         row += 1
     row += 1
     sh.label(f"A{row}", "compare.lesson", styles.NOTE)

@@ -133,7 +133,7 @@ def build_errata(ctx: BuildContext) -> None:
         sh.merge(f"B{row}:D{row}")
         for column, formula, value in (("E", printed, printed_value),
                                        ("F", correct, correct_value)):
-            sh.formula(f"{column}{row}", formula, value, quantity="erratum", answer=False,
+            sh.formula(f"{column}{row}", formula, value, quantity="erratum", role="computed",
                        kind="metric")
             cell = ws[f"{column}{row}"]
             cell.alignment = Alignment(horizontal=cell.alignment.horizontal, vertical="top")

@@ -52,8 +52,7 @@ _HARMONIC_NAMES = ("A", "B", "C", "D", "E")
 _CHEBYSHEV_ROWS = 7  # a6 … a0 at the thesis's order 6
 _LIVE = ("harmonic", "chebyshev")
 _CORE = ("polynomial", "chebyshev_series", "minimax", "minimax_harmonic")
-_STATS = (("grid_rms", "residual_rms"), ("grid_max", "residual_max"),
-          ("fitted_rms", "residual_rms"))
+_STATS = (("grid_rms", "fit_rms"), ("grid_max", "fit_max"), ("fitted_rms", "fit_rms"))
 
 
 def _harmonic_linest(n: int, order: int) -> str:
@@ -119,7 +118,7 @@ def _coefficients(sh: Sheet, comparison: MethodComparison, headings: tuple[int, 
         # LINEST lists the last column first: E, D, C, B, A.
         sh.array(ref, _harmonic_linest(n, h_score.order),
                  [h_score.coefficients[name] for name in reversed(names)],
-                 quantity="coefficient", name=f"harm_{n}", answer=False, kind="coef")
+                 quantity="harmonic_coefficient", name=f"harm_{n}", role="computed", kind="coef")
         ctx.define(f"harm_{n}", sh.ws, ref)
         harmonic[n] = {name: absolute(cell_ref(col, last - i)) for i, name in enumerate(names)}
         c_score = comparison.score("chebyshev", n)
@@ -128,7 +127,7 @@ def _coefficients(sh: Sheet, comparison: MethodComparison, headings: tuple[int, 
         c_ref = f"{cell_ref(col, c_first)}:{cell_ref(col, c_last)}"
         sh.array(c_ref, _chebyshev_linest(n, c_score.order),
                  [c_score.coefficients[f"a{k}"] for k in reversed(range(c_rows))],
-                 quantity="coefficient", name=f"cheb_{n}", answer=False, kind="coef")
+                 quantity="chebyshev_coefficient", name=f"cheb_{n}", role="computed", kind="coef")
         ctx.define(f"cheb_{n}", sh.ws, c_ref)
         chebyshev[n] = [absolute(cell_ref(col, c_last - k)) for k in range(c_rows)]
         for row in [*range(h_top, first), *range(c_top, c_first)]:
@@ -154,14 +153,14 @@ def _summary(sh: Sheet, comparison: MethodComparison, headings: tuple[int, ...],
                     # intersection) and gives #VALUE! or a wrong value.
                     curve = _curve(method, fits[method][n], f"psi_{n}")
                     sh.array(ref, f"=SQRT(SUMPRODUCT((delta_{n}-({curve}))^2)/COUNT(delta_{n}))",
-                             [expected], quantity=quantity, name=name, answer=False,
+                             [expected], quantity=quantity, name=name, role="computed",
                              kind="metric")
                 else:
                     error = f"({deviation_formula(GRID_INDEX)})-({_curve(method, fits[method][n], GRID_INDEX)})"
                     formula = (f"=SQRT(SUMSQ({error})/{len(GRID_DEG)})" if stat == "grid_rms"
                                else f"=MAX(ABS({error}))")
                     sh.array(ref, formula, [expected], quantity=quantity, name=name,
-                             answer=False, kind="metric")
+                             role="computed", kind="metric")
                 ctx.define(name, sh.ws, ref)
             row += 1
         for method in _CORE:
@@ -198,12 +197,12 @@ def _table(sh: Sheet, comparison: MethodComparison, headings: tuple[int, ...], t
             sh.value(f"A{row}", int(GRID_DEG[index]), styles.LABEL, "int").alignment = _CENTRED
             if method == _LIVE[0]:
                 sh.formula(f"B{row}", f"={deviation_formula(f'$A{row}')}", true_values[i],
-                           quantity="deviation", equation="5.4", answer=False, kind="deg")
+                           quantity="deviation", equation="5.4", role="computed", kind="deg")
                 true_cells[i] = f"$B{row}"
             for j, n in enumerate(headings):
                 sh.formula(cell_ref(3 + j, row),
                            f"={true_cells[i]}-({_curve(method, fits[method][n], f'$A{row}')})",
-                           errors[n][index], quantity="residual", answer=False, kind="deg")
+                           errors[n][index], quantity="residual", role="computed", kind="deg")
             row += 1
         row += 1
     return row - 2

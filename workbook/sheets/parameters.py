@@ -11,17 +11,67 @@ hidden: A..G (the swing was measured with them), the attitude set-points and the
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from .. import styles
 from ..layout import BuildContext
 
-__all__ = ["build_parameters", "PARAMETER_NAMES"]
+__all__ = ["build_parameters", "Parameter", "PARAMETERS", "PARAMETER_NAMES",
+           "HIDDEN_IN_EXERCISE", "VARIANT_DATA"]
 
-PARAMETER_NAMES = (
-    "dev_A", "dev_B", "dev_C", "dev_D", "dev_E", "dev_F", "dev_G", "pi_used", "order",
-    "noise_std", "noise_seed", "field_total", "inclination", "declination", "supply_V",
-    "sensitivity", "offset_x", "offset_y", "offset_z", "rel_sens_x", "rel_sens_y",
-    "rel_sens_z", "scu_gain", "az_heading_set", "az_pitch_set", "az_roll_set", "gravity",
+
+@dataclass(frozen=True)
+class Parameter:
+    """One input of the Parameters sheet: the defined name, its label ``param.{name}``, its
+    unit, number format and equation, and where a scenario template keeps it (section,
+    key and, for an x/y/z triple, the axis)."""
+
+    group: str
+    name: str
+    unit: str
+    number_kind: str
+    equation: str
+    section: str
+    key: str
+    axis: int | None = None
+
+    def value_in(self, scenario) -> float | int:
+        """This parameter's value in ``scenario`` (a `compass.scenario.Scenario`)."""
+        if self.section == "deviation":
+            return scenario.pi if self.key == "pi" else scenario.coefficients.as_dict()[self.key]
+        value = getattr(getattr(scenario, self.section), self.key)
+        return value if self.axis is None else value[self.axis]
+
+
+def _triple(name: str, unit: str, equation: str, key: str) -> tuple[Parameter, ...]:
+    return tuple(Parameter("sensor", f"{name}_{a}", unit, "field", equation, "sensor", key, i)
+                 for i, a in enumerate("xyz"))
+
+
+PARAMETERS = (
+    *(Parameter("deviation", f"dev_{k}", "°", "deg", "5.4", "deviation", k) for k in "ABCDEFG"),
+    Parameter("deviation", "pi_used", "", "matrix", "5.4", "deviation", "pi"),
+    Parameter("swing", "order", "", "int", "6.8", "swing", "order"),
+    Parameter("swing", "noise_std", "°", "deg", "", "swing", "noise_std_deg"),
+    Parameter("swing", "noise_seed", "", "int", "", "swing", "seed"),
+    Parameter("field", "field_total", "A/m", "field", "4.3", "field", "total_A_per_m"),
+    Parameter("field", "inclination", "°", "deg", "2.1", "field", "inclination_deg"),
+    Parameter("field", "declination", "°", "deg", "2.1", "field", "declination_deg"),
+    Parameter("sensor", "supply_V", "V", "field", "tab. 4.1", "sensor", "supply_V"),
+    Parameter("sensor", "sensitivity", "(mV/V)/(kA/m)", "field", "tab. 4.1", "sensor",
+              "sensitivity_mV_per_V_per_kA_per_m"),
+    *_triple("offset", "mV/V", "tab. 4.1", "offsets_mV_per_V"),
+    *_triple("rel_sens", "", "4.3", "relative_sensitivity"),
+    Parameter("sensor", "scu_gain", "V/V", "general", "", "sensor", "scu_gain"),
+    Parameter("azimuth", "az_heading_set", "°", "deg", "4.6", "azimuth", "heading_deg"),
+    Parameter("azimuth", "az_pitch_set", "°", "deg", "4.9", "azimuth", "pitch_deg"),
+    Parameter("azimuth", "az_roll_set", "°", "deg", "4.13", "azimuth", "roll_deg"),
+    Parameter("azimuth", "gravity", "m/s²", "field", "4.8", "azimuth", "g"),
 )
+"""The inputs of the Parameters sheet, in sheet order, grouped under ``param.group.{group}``:
+what the builder writes and `workbook.rebuild` reads back into a scenario."""
+
+PARAMETER_NAMES = tuple(p.name for p in PARAMETERS)
 """The defined names of the Parameters sheet, in sheet order."""
 
 HIDDEN_IN_EXERCISE = {
@@ -62,7 +112,7 @@ def _model_check_rows(ctx: BuildContext, sh, row: int, model) -> int:
     sh.label(f"A{row}", "param.inclination_error")
     sh.formula(f"B{row}", "=inclination-inclination_model",
                ctx.results.scenario.field.inclination_deg - model.inclination_deg,
-               quantity="angle", equation="2.1", name="inclination_error", answer=False,
+               quantity="angle", equation="2.1", name="inclination_error", role="computed",
                kind="deg")
     sh.text(f"C{row}", "°", styles.LABEL)
     sh.text(f"D{row}", "inclination_error", styles.EQUATION)
@@ -83,49 +133,24 @@ def build_parameters(ctx: BuildContext) -> None:
     sh.header(4, 1, [ctx.t("param.quantity"), ctx.t("param.value"), ctx.t("param.unit"),
                      ctx.t("param.name"), ctx.t("param.note")])
     structural = "param.structural_exercise" if ctx.exercise else "param.structural"
-    coefficients = sc.coefficients.as_dict()
-    sensor, field, az = sc.sensor, sc.field, sc.azimuth
-    groups = [
-        ("param.group.deviation", [
-            *((f"param.dev_{k}", f"dev_{k}", v, "°", "deg", "5.4") for k, v in coefficients.items()),
-            ("param.pi_used", "pi_used", sc.pi, "", "matrix", "5.4"),
-        ]),
-        ("param.group.swing", [
-            ("param.order", "order", sc.swing.order, "", "int", "6.8"),
-            ("param.noise_std", "noise_std", sc.swing.noise_std_deg, "°", "deg", ""),
-            ("param.noise_seed", "noise_seed", sc.swing.seed, "", "int", ""),
-        ]),
-        ("param.group.field", [
-            ("param.field_total", "field_total", field.total_A_per_m, "A/m", "field", "4.3"),
-            ("param.inclination", "inclination", field.inclination_deg, "°", "deg", "2.1"),
-            ("param.declination", "declination", field.declination_deg, "°", "deg", "2.1"),
-        ]),
-        ("param.group.sensor", [
-            ("param.supply_V", "supply_V", sensor.supply_V, "V", "field", "tab. 4.1"),
-            ("param.sensitivity", "sensitivity", sensor.sensitivity_mV_per_V_per_kA_per_m,
-             "(mV/V)/(kA/m)", "field", "tab. 4.1"),
-            *((f"param.offset_{a}", f"offset_{a}", v, "mV/V", "field", "tab. 4.1")
-              for a, v in zip("xyz", sensor.offsets_mV_per_V, strict=True)),
-            *((f"param.rel_sens_{a}", f"rel_sens_{a}", v, "", "field", "4.3")
-              for a, v in zip("xyz", sensor.relative_sensitivity, strict=True)),
-            ("param.scu_gain", "scu_gain", sensor.scu_gain, "V/V", "general", ""),
-        ]),
-        ("param.group.azimuth_exercise" if ctx.exercise else "param.group.azimuth", [
-            ("param.az_heading_set", "az_heading_set", az.heading_deg, "°", "deg", "4.6"),
-            ("param.az_pitch_set", "az_pitch_set", az.pitch_deg, "°", "deg", "4.9"),
-            ("param.az_roll_set", "az_roll_set", az.roll_deg, "°", "deg", "4.13"),
-            ("param.gravity", "gravity", az.g, "m/s²", "field", "4.8"),
-        ]),
-    ]
+    groups: dict[str, list[Parameter]] = {}
+    for parameter in PARAMETERS:
+        groups.setdefault(parameter.group, []).append(parameter)
+    field = sc.field
     row = 5
-    for group, items in groups:
-        sh.label(f"A{row}", group, styles.HEADER)
+    for group, items in groups.items():
+        heading = f"param.group.{group}" + ("_exercise" if group == "azimuth" and ctx.exercise
+                                             else "")
+        sh.label(f"A{row}", heading, styles.HEADER)
         sh.merge(f"A{row}:E{row}")
         row += 1
-        for key, name, value, unit, kind, equation in items:
+        for parameter in items:
+            name, kind, unit, equation = (parameter.name, parameter.number_kind, parameter.unit,
+                                          parameter.equation)
             if ctx.exercise and name in _TOOL_ONLY:
                 continue
-            sh.label(f"A{row}", key)
+            value = parameter.value_in(sc)
+            sh.label(f"A{row}", f"param.{name}")
             hidden = HIDDEN_IN_EXERCISE.get(name) if ctx.exercise else None
             if hidden:
                 sh.ws[f"B{row}"].style = styles.GIVEN
@@ -139,7 +164,7 @@ def build_parameters(ctx: BuildContext) -> None:
             sh.text(f"D{row}", name, styles.EQUATION)
             ctx.define(name, ws, f"B{row}", given=name in VARIANT_DATA)
             row += 1
-        if group == "param.group.field" and field.model and not ctx.exercise:
+        if group == "field" and field.model and not ctx.exercise:
             sh.label(f"A{row}", "param.field_model", styles.NOTE, model=field.model,
                      lat=field.latitude_deg, lon=field.longitude_deg, alt=field.altitude_km,
                      date=field.date)
@@ -147,7 +172,7 @@ def build_parameters(ctx: BuildContext) -> None:
             row += 1
         # Not in an exercise: the printed inclination it compares is hidden there (an
         # Azimuth answer), so the difference would be computed from an empty cell.
-        if group == "param.group.field" and field.compared is not None and not ctx.exercise:
+        if group == "field" and field.compared is not None and not ctx.exercise:
             row = _model_check_rows(ctx, sh, row, field.compared)
     sh.label(f"A{row}", "param.headings")
     sh.text(f"B{row}", ", ".join(str(n) for n in sc.swing.headings), styles.GIVEN)

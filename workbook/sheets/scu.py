@@ -88,12 +88,12 @@ def build_scu(ctx: BuildContext) -> None:
     cols = "BCD"
 
     def chain_row(key: str, name: str, formulas: list[str], expected, unit: str, equation: str,
-                  quantity: str, kind: str = "mV", answer: tuple[bool, ...] = (True,) * 3) -> None:
+                  quantity: str, kind: str = "mV", roles: tuple[str, ...] = ("answer",) * 3) -> None:
         nonlocal row
         sh.label(f"A{row}", key)
         for j in range(3):
             sh.formula(f"{cols[j]}{row}", formulas[j], expected[j], quantity=quantity,
-                       equation=equation, name=name, index=j, kind=kind, answer=answer[j])
+                       equation=equation, name=name, index=j, kind=kind, role=roles[j])
         sh.text(f"E{row}", unit, styles.LABEL)
         sh.text(f"F{row}", f"{ctx.eq(equation)}  {name}", styles.EQUATION)
         ctx.define(name, ws, f"B{row}:D{row}")
@@ -101,12 +101,12 @@ def build_scu(ctx: BuildContext) -> None:
 
     axes = "xyz"
     chain_row("scu.field", "scu_field", [f"=INDEX(field_body,1,{j + 1})" for j in range(3)],
-              scu.field_A_per_m, "A/m", "4.18", "field", kind="field", answer=(False,) * 3)
+              scu.field_A_per_m, "A/m", "4.18", "field", kind="field", roles=("computed",) * 3)
     # Channel x is the reference (relative sensitivity 1): its S_x would only repeat the
     # given S, so it is shown, not asked.
     chain_row("scu.channel_s", "scu_sensitivity",
               [f"=sensitivity*rel_sens_{a}" for a in axes], scu.sensitivity, "(mV/V)/(kA/m)",
-              "4.3", "sensitivity", kind="field", answer=(False, True, True))
+              "4.3", "sensitivity", kind="field", roles=("computed", "answer", "answer"))
     chain_row("scu.offset_mV", "scu_offset", [f"=offset_{a}*supply_V" for a in axes],
               scu.offset_mV, "mV", "tab. 4.1", "voltage")
     chain_row("scu.bridge", "scu_bridge",
@@ -134,7 +134,7 @@ def build_scu(ctx: BuildContext) -> None:
               [f'=IF(COUNT(scu_amplified)<3,"",{f})' if ctx.exercise else f"={f}"
                for f in recovered],
               scu.recovered_A_per_m, "A/m", "4.2.2", "field", kind="field",
-              answer=(False,) * 3)  # the given field b again: a check, not an answer
+              roles=("computed",) * 3)  # the given field b again: a check, not an answer
     row += 1
     sh.label(f"A{row}", "scu.note", styles.NOTE)
     sh.merge(f"A{row}:F{row + 2}")

@@ -9,6 +9,8 @@ spreadsheet computed them and the corrected ones beside them.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from compass.solve import SwingResult
 
 from .. import styles
@@ -16,11 +18,94 @@ from ..layout import BuildContext, Sheet, cell_ref
 from . import charts
 
 __all__ = ["build_swing_sheets", "build_swing_sheet", "deviation_formula", "SwingLayout",
-           "HEADER_ROW", "FIRST_ROW", "POWERS"]
+           "Column", "Metric", "TABLE", "COLUMNS", "METRICS", "THESIS_METRICS",
+           "COEFFICIENTS", "quantity_of_name", "HEADER_ROW", "FIRST_ROW", "POWERS"]
 
 HEADER_ROW = 4
 FIRST_ROW = 5
-COLUMNS = ("psi", "delta", "K", "y", "L", "dk", "dk2")
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column of the swing table: its defined name is ``{stem}_{n}`` ('dk2_24'), its
+    header the label ``col.{stem}``, its values `CompensationTable.column` (stem)."""
+
+    stem: str
+    quantity: str
+    equation: str
+    number_kind: str
+    role: str
+
+
+@dataclass(frozen=True)
+class Metric:
+    """One metric of a swing: defined name ``{stem}_{n}``, label ``metric.{stem}``, the
+    formula with ``{n}`` for the swing, the core's value as ``source.attribute`` of the
+    compensation ('thesis.total_error')."""
+
+    stem: str
+    quantity: str
+    equation: str
+    number_kind: str
+    formula: str
+    source: str
+
+    def value(self, comp) -> float:
+        block, attribute = self.source.split(".")
+        return float(getattr(getattr(comp, block), attribute))
+
+
+TABLE = (
+    Column("psi", "heading", "", "int", "given"),
+    Column("delta", "deviation", "5.4", "deg", "given"),
+    Column("K", "heading", "6.2 step 2", "deg", "answer"),
+    Column("y", "deviation", "6.8", "deg", "answer"),
+    Column("L", "heading", "6.9", "deg", "answer"),
+    Column("dk", "residual", "6.10", "deg", "answer"),
+    Column("dk2", "residual_sq", "6.11", "deg2", "answer"),
+)
+"""The swing table, left to right: what the builder writes and `workbook.rebuild` reads."""
+COLUMNS = tuple(column.stem for column in TABLE)
+
+COEFFICIENTS = Column("coef", "coefficient", "6.8", "coef", "answer")
+"""The trendline coefficients ``coef_{n}``, x⁶ first (`POWERS`)."""
+
+METRICS = (
+    Metric("total_error", "total_error", "6.11", "metric",
+           "=SUM(dk2_{n})/COUNT(dk2_{n})", "thesis.total_error"),
+    Metric("variance", "variance", "6.12", "metric",
+           "=SUMSQ(delta_{n})/COUNT(delta_{n})", "thesis.variance"),
+    Metric("std_dev", "std_dev", "6.13", "metric", "=SQRT(variance_{n})", "thesis.std_dev"),
+    Metric("efficiency", "efficiency", "6.14", "percent",
+           "=100*SQRT(total_error_{n})/std_dev_{n}", "thesis.efficiency"),
+    Metric("efficiency_printed", "efficiency_printed", "6.14 (printed)", "metric",
+           "=std_dev_{n}/total_error_{n}", "thesis.efficiency_as_printed"),
+    Metric("residual_rms", "residual_rms", "6.11 (corr.)", "metric",
+           "=SQRT(total_error_{n})", "corrected.residual_rms"),
+    Metric("residual_max", "residual_max", "6.5", "metric",
+           "=MAX(MAX(dk_{n}),-MIN(dk_{n}))", "corrected.residual_max"),
+    Metric("deviation_std", "deviation_std", "6.12 (corr.)", "metric",
+           "=STDEVP(delta_{n})", "corrected.deviation_std"),
+    Metric("reduction", "reduction", "6.14 (corr.)", "percent",
+           "=100-efficiency_{n}", "corrected.reduction_percent"),
+)
+"""The metrics of a swing: eq. 6.11–6.14 as the thesis's spreadsheet computed them
+(source 'thesis'), then the corrected ones ('corrected')."""
+_PRINTED_EFFICIENCY = "efficiency_printed"  # undefined when the trendline interpolates
+
+THESIS_METRICS = ("total_error", "variance", "std_dev", "efficiency")
+"""The metrics of eq. 6.11–6.14 every swing has: what an exercise checked without its key
+is graded on besides the table and the coefficients (`workbook.rebuild`)."""
+
+_QUANTITY_OF_STEM = {spec.stem: spec.quantity for spec in (*TABLE, COEFFICIENTS, *METRICS)}
+
+
+def quantity_of_name(name: str) -> str | None:
+    """The quantity of a swing's defined name by this spec ('dk2_24' → 'residual_sq'),
+    or None for a name that is no swing's."""
+    stem, _, n = name.rpartition("_")
+    return _QUANTITY_OF_STEM.get(stem) if n.isdigit() else None
+
 NOISE_COL = len(COLUMNS) + 1
 """The noise column, after the table, on a solution sheet of a noisy swing."""
 POWERS = ("x⁶", "x⁵", "x⁴", "x³", "x²", "x¹", "x⁰")
@@ -80,30 +165,24 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     coef = [f"$K${coef_row + k}" for k in range(7)]
     order = comp.order_used
 
+    values = {column.stem: table.column(column.stem) for column in TABLE}
     for i in range(lay.n_rows):
         r = FIRST_ROW + i
         psi, delta, K, y, L, dk = (cell_ref(lay.col[c], r) for c in COLUMNS[:6])
-        sh.value(psi, float(table.psi[i]), styles.GIVEN, "int")
+        sh.value(psi, float(values["psi"][i]), styles.GIVEN, TABLE[0].number_kind)
         delta_formula = "=" + deviation_formula(psi)
         if noise:
             noise_cell = cell_ref(NOISE_COL, r)
             sh.value(noise_cell, float(result.swing.noise_deg[i]), styles.GIVEN, "deg")
             delta_formula += f"+{noise_cell}"
-        sh.formula(delta, delta_formula, table.delta[i], quantity="deviation",
-                   equation="5.4", name=f"delta_{n}", index=i, answer=False, given=True,
-                   kind="deg")
-        sh.formula(K, f"={psi}+{delta}", table.K[i], quantity="heading", equation="6.2 step 2",
-                   name=f"K_{n}", index=i, kind="deg")
         poly = "+".join(f"{coef[k]}*{psi}^{6 - k}" for k in range(6)) + f"+{coef[6]}"
-        sh.formula(y, "=" + poly, table.y[i], quantity="deviation", equation="6.8",
-                   name=f"y_{n}", index=i, kind="deg")
-        sh.formula(L, f"={K}-{y}", table.L[i], quantity="heading", equation="6.9",
-                   name=f"L_{n}", index=i, kind="deg")
-        sh.formula(dk, f"={L}-{psi}", table.dk[i], quantity="residual", equation="6.10",
-                   name=f"dk_{n}", index=i, kind="deg")
-        sh.formula(cell_ref(lay.col["dk2"], r), f"={dk}^2", table.dk2[i],
-                   quantity="residual_sq", equation="6.11", name=f"dk2_{n}", index=i,
-                   kind="deg2")
+        formulas = {"delta": delta_formula, "K": f"={psi}+{delta}", "y": "=" + poly,
+                    "L": f"={K}-{y}", "dk": f"={L}-{psi}", "dk2": f"={dk}^2"}
+        for column in TABLE[1:]:
+            sh.formula(cell_ref(lay.col[column.stem], r), formulas[column.stem],
+                       values[column.stem][i], quantity=column.quantity,
+                       equation=column.equation, name=f"{column.stem}_{n}", index=i,
+                       role=column.role, kind=column.number_kind)
     for name in COLUMNS:
         ctx.define(f"{name}_{n}", ws, lay.column_ref(name))
 
@@ -118,11 +197,13 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     powers = ",".join(str(p) for p in range(1, order + 1))
     linest_ref = f"K{coef_row + unused}:K{coef_row + 6}"
     for k in range(unused):
-        sh.formula(f"K{coef_row + k}", "=0", 0.0, quantity="coefficient", equation="6.8",
-                   name=f"coef_{n}", index=k, answer=False, kind="coef")
+        sh.formula(f"K{coef_row + k}", "=0", 0.0, quantity=COEFFICIENTS.quantity,
+                   equation=COEFFICIENTS.equation, name=f"coef_{n}", index=k, role="computed",
+                   kind=COEFFICIENTS.number_kind)
     sh.array(linest_ref, f"=TRANSPOSE(LINEST(delta_{n},psi_{n}^{{{powers}}}))",
-             padded[unused:], quantity="coefficient", equation="6.8", name=f"coef_{n}",
-             kind="coef", first_index=unused)
+             padded[unused:], quantity=COEFFICIENTS.quantity, equation=COEFFICIENTS.equation,
+             name=f"coef_{n}", role=COEFFICIENTS.role, kind=COEFFICIENTS.number_kind,
+             first_index=unused)
     ctx.define(f"coef_{n}", ws, coef_ref)
     if not ctx.exercise:
         scaled_ref = f"L{coef_row + unused}:L{coef_row + 6}"
@@ -132,7 +213,7 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
                  padded[unused:], quantity="coefficient", equation="6.8", kind="coef")
         for k in range(unused):
             sh.formula(f"L{coef_row + k}", "=0", 0.0, quantity="coefficient", equation="6.8",
-                       answer=False, kind="coef")
+                       role="computed", kind="coef")
     note_row = coef_row + 7
     sh.label(f"J{note_row}", "coef.note", styles.NOTE,
              cond=float(comp.solvers.normal.condition_number),
@@ -159,35 +240,18 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
 
 def _metrics(ctx: BuildContext, sh: Sheet, n: int, comp, row: int) -> int:
     """δc, σ², σ, η (eq. 6.11–6.14) and the corrected metrics; returns the next free row."""
-    thesis, corrected = comp.thesis, comp.corrected
     interpolating = comp.order_reduced
     sh.header(row, 10, [ctx.t("metric.header"), ctx.t("metric.value"), ctx.t("metric.equation")])
     sh.text(f"M{row}", ctx.t("metric.name"), styles.HEADER)
     row += 1
-    rows = [
-        ("metric.total_error", f"total_error_{n}", f"=SUM(dk2_{n})/COUNT(dk2_{n})",
-         thesis.total_error, "metric", "6.11", "total_error"),
-        ("metric.variance", f"variance_{n}", f"=SUMSQ(delta_{n})/COUNT(delta_{n})",
-         thesis.variance, "metric", "6.12", "variance"),
-        ("metric.std_dev", f"std_dev_{n}", f"=SQRT(variance_{n})",
-         thesis.std_dev, "metric", "6.13", "std_dev"),
-        ("metric.efficiency", f"efficiency_{n}", f"=100*SQRT(total_error_{n})/std_dev_{n}",
-         thesis.efficiency, "percent", "6.14", "efficiency"),
-    ]
-    if not interpolating:
-        rows.append(("metric.efficiency_printed", f"efficiency_printed_{n}",
-                     f"=std_dev_{n}/total_error_{n}", thesis.efficiency_as_printed, "metric",
-                     "6.14 (printed)", "efficiency_printed"))
-    corrected_rows = [
-        ("metric.residual_rms", f"residual_rms_{n}", f"=SQRT(total_error_{n})",
-         corrected.residual_rms, "metric", "6.11 (corr.)", "residual_rms"),
-        ("metric.residual_max", f"residual_max_{n}", f"=MAX(MAX(dk_{n}),-MIN(dk_{n}))",
-         corrected.residual_max, "metric", "6.5", "residual_max"),
-        ("metric.deviation_std", f"deviation_std_{n}", f"=STDEVP(delta_{n})",
-         corrected.deviation_std, "metric", "6.12 (corr.)", "deviation_std"),
-        ("metric.reduction", f"reduction_{n}", f"=100-efficiency_{n}",
-         corrected.reduction_percent, "percent", "6.14 (corr.)", "reduction"),
-    ]
+    blocks: dict[str, list[tuple]] = {"thesis": [], "corrected": []}
+    for metric in METRICS:
+        if interpolating and metric.stem == _PRINTED_EFFICIENCY:
+            continue
+        blocks[metric.source.split(".")[0]].append(
+            (f"metric.{metric.stem}", f"{metric.stem}_{n}", metric.formula.format(n=n),
+             metric.value(comp), metric.number_kind, metric.equation, metric.quantity))
+    rows, corrected_rows = blocks["thesis"], blocks["corrected"]
     for block, items in (("", rows), ("metric.corrected", corrected_rows)):
         if block:
             sh.label(f"J{row}", block, styles.HEADER)
