@@ -60,20 +60,30 @@ def curve_values(name: str, curve, x: np.ndarray) -> np.ndarray:
     return finite_array(f"{name} values", values)
 
 
-def read_utf8_text(path, what: str) -> str:
-    """The text of the UTF-8 file at ``path`` (a byte-order mark allowed), or an
-    `InputError` that names the file and says what to give instead; ``what`` names the
-    file expected ('a heading,deviation CSV')."""
+def read_file_bytes(path, what: str, error: type[Exception] = InputError,
+                    max_bytes: int | None = None) -> bytes:
+    """The bytes of the file at ``path``, or ``error`` (an exception class) with one line
+    that names the file and says what to give instead; ``what`` names the file expected
+    ('a heading,deviation CSV').  A file over ``max_bytes`` is refused unread."""
     from pathlib import Path
 
     path = Path(path)
     try:
-        return path.read_bytes().decode("utf-8-sig")
+        if max_bytes is not None and (size := path.stat().st_size) > max_bytes:
+            raise error(f"{path}: {size} bytes is too large for {what}")
+        return path.read_bytes()
     except FileNotFoundError:
-        raise InputError(f"{path}: no such file; give the path of {what}") from None
+        raise error(f"{path}: no such file; give the path of {what}") from None
     except IsADirectoryError:
-        raise InputError(f"{path}: is a folder; give the path of a CSV file") from None
+        raise error(f"{path}: is a folder; give the path of {what}") from None
+    except OSError as exc:
+        raise error(f"{path}: cannot read it ({exc.strerror})") from None
+
+
+def read_utf8_text(path, what: str) -> str:
+    """The text of the UTF-8 file at ``path`` (a byte-order mark allowed), or an
+    `InputError` that names the file and says what to give instead (`read_file_bytes`)."""
+    try:
+        return read_file_bytes(path, what).decode("utf-8-sig")
     except UnicodeDecodeError:
         raise InputError(f"{path}: not UTF-8 text; save the CSV as UTF-8") from None
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read it ({exc.strerror})") from None

@@ -22,6 +22,8 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
+from compass._checks import read_file_bytes
+
 from .errors import RosterError
 
 __all__ = ["Student", "ROSTER_ENCODINGS", "read_roster", "parse_roster"]
@@ -192,17 +194,7 @@ def read_roster(path: str | Path) -> list[Student]:
         If the file is missing, too large, not text, empty, or has a duplicate id.
     """
     path = Path(path)
-    try:
-        size = path.stat().st_size
-        if size > _MAX_ROSTER_BYTES:
-            raise RosterError(f"{path}: {size} bytes is too large for a roster")
-        raw = path.read_bytes()
-    except FileNotFoundError:
-        raise RosterError(f"{path}: roster not found") from None
-    except IsADirectoryError:
-        raise RosterError(f"{path}: is a folder; give the roster CSV file") from None
-    except OSError as exc:
-        raise RosterError(f"{path}: cannot read the roster ({exc.strerror})") from None
+    raw = read_file_bytes(path, "the roster CSV file", RosterError, _MAX_ROSTER_BYTES)
     return parse_roster(_decode_file(raw, str(path)), source=str(path))
 
 

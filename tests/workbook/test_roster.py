@@ -66,9 +66,17 @@ def test_row_without_name_is_refused_with_line():
         parse_roster("id,name\n1,Eva\n2,\n")
 
 
-def test_binary_and_missing_files_are_refused(tmp_path):
-    with pytest.raises(RosterError, match="not found"):
-        read_roster(tmp_path / "nope.csv")
+def test_binary_missing_and_oversized_files_are_refused(tmp_path, monkeypatch):
+    missing = tmp_path / "nope.csv"
+    with pytest.raises(RosterError) as refused:
+        read_roster(missing)
+    assert str(refused.value) == f"{missing}: no such file; give the path of the roster CSV file"
+    with pytest.raises(RosterError, match="is a folder; give the path of the roster CSV file"):
+        read_roster(tmp_path)
+    (tmp_path / "big.csv").write_text("id,name\n1,Eva\n", encoding="utf-8")
+    monkeypatch.setattr("workbook.roster._MAX_ROSTER_BYTES", 10)
+    with pytest.raises(RosterError, match="14 bytes is too large for the roster CSV file"):
+        read_roster(tmp_path / "big.csv")
     (tmp_path / "bin.csv").write_bytes(b"PK\x03\x04\x00\x00")
     with pytest.raises(RosterError, match="not a text file"):
         read_roster(tmp_path / "bin.csv")
