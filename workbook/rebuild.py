@@ -17,8 +17,6 @@ from openpyxl.workbook.workbook import Workbook
 from .errors import SubmissionError
 from .grading import Expectation
 from .quantities import TRENDLINE_DEGREE
-from .sheets.parameters import PARAMETER_NAMES, PARAMETERS
-from .sheets.swing import COEFFICIENTS, METRICS, TABLE, THESIS_METRICS
 from .submission import named_cells, named_value
 
 __all__ = [
@@ -51,6 +49,8 @@ def scenario_from_parameters(wb: Workbook, path: Path):
     """
     from compass.errors import CompassError
     from compass.scenario import parse_scenario
+
+    from .sheets.parameters import PARAMETERS
 
     values = {p.name: named_value(wb, p.name) for p in PARAMETERS}
     if any(not isinstance(values[f"dev_{k}"], int | float) or isinstance(values[f"dev_{k}"], bool)
@@ -86,6 +86,8 @@ def _expectations_from_data(wb: Workbook, path: Path) -> list[Expectation]:
     (an exercise, whose coefficients are hidden): eq. 6.8–6.14 per swing."""
     from compass.compensation import compensate
     from compass.errors import CompassError
+
+    from .sheets.swing import COEFFICIENTS, METRICS, TABLE, THESIS_METRICS
 
     order_value = named_value(wb, "order")
     order = int(order_value) if isinstance(order_value, int | float) else 6
@@ -135,6 +137,7 @@ def expectations_from_workbook(wb: Workbook, path: Path) -> tuple[list[Expectati
     if scenario is None:
         return _expectations_from_data(wb, path), "core from the swing data"
     from .build import build_workbook
+    from .sheets.parameters import PARAMETER_NAMES
 
     built = build_workbook(scenario, mode="solution")
     parameters = set(PARAMETER_NAMES)
