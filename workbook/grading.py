@@ -68,7 +68,9 @@ ERROR_VALUES = ("#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/
 
 @dataclass(frozen=True)
 class Expectation:
-    """One answer cell: its defined name and index in it, kind and expected value."""
+    """One answer cell: its defined name and index in it, its quantity (a name of
+    `workbook.quantities.QUANTITIES`, or what a key of an older version wrote) and the
+    expected value."""
 
     name: str
     index: int

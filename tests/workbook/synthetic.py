@@ -22,6 +22,9 @@ from workbook.textcells import write_text
 __all__ = ["SyntheticBuilt", "build_synthetic", "write_synthetic", "COLUMNS"]
 
 COLUMNS = ("psi", "delta", "K", "y", "L", "dk", "dk2")
+# The quantities as a key of an older version wrote them ('deviation_squared', and
+# 'metric' below), outside workbook.quantities.QUANTITIES: the verify tests grade them
+# through the swing sheet's spec of their defined names (workbook.grading.quantity_of).
 _QUANTITY = {"psi": "heading", "delta": "deviation", "K": "heading", "y": "deviation",
              "L": "heading", "dk": "deviation", "dk2": "deviation_squared"}
 
