@@ -122,3 +122,13 @@ def test_the_parameters_spec_reads_back_the_scenario_it_wrote(scenario, tmp_path
     for parameter in PARAMETERS:
         assert parameter.value_in(rebuilt) == pytest.approx(parameter.value_in(scenario)), \
             parameter.name
+
+
+def test_the_default_rubric_scores_every_metric_the_swing_sheet_writes():
+    # The rubric lists the metric names itself (it must not import the sheet builders:
+    # `compass-workbook --help` stays free of openpyxl); this keeps the two in step.
+    from workbook.rubric import DEFAULT_RUBRIC
+    from workbook.sheets.swing import METRICS
+
+    rule = next(r for r in DEFAULT_RUBRIC.rules if r.key == "metrics_{n}")
+    assert rule.names == tuple(f"{m.stem}_{{n}}" for m in METRICS)
