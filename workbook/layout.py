@@ -26,7 +26,7 @@ from compass.solve import Results
 from . import styles
 from .i18n import equation_text, label
 from .ledger import Ledger, LedgerEntry
-from .quantities import is_quantity, quantity_named
+from .quantities import QUANTITIES, quantity_named
 from .recording import RecordingWorkbook, RecordingWorksheet
 from .textcells import write_text
 
@@ -209,7 +209,7 @@ class Sheet:
         """The ledger entry of one cell, its role and quantity checked."""
         if role not in ROLES:
             raise ValueError(f"{self.title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
-        if not is_quantity(quantity):
+        if quantity not in QUANTITIES:
             quantity_named(quantity)  # raises, naming the closed set
         return LedgerEntry(self.title, ref, name, index, formula, _plain(expected), quantity,
                            equation, role == ANSWER)
