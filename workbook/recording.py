@@ -17,8 +17,11 @@ by its type.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 
+from openpyxl.chart.data_source import NumData
+from openpyxl.compat import safe_string
 from openpyxl.compat.numbers import NUMERIC_TYPES
 from openpyxl.packaging.core import DocumentProperties
 from openpyxl.packaging.custom import CustomPropertyList
@@ -26,7 +29,8 @@ from openpyxl.utils.cell import coordinate_to_tuple
 from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.xml.functions import tostring
 
-__all__ = ["CellRecord", "RecordingWorkbook", "RecordingWorksheet", "fingerprint", "same_value"]
+__all__ = ["CellRecord", "PendingPoints", "RecordedChart", "RecordingWorkbook", "RecordingWorksheet",
+           "chart_skeleton", "fingerprint", "same_value"]
 
 _PLAIN = (bool, str, type(None), *NUMERIC_TYPES)
 
@@ -202,17 +206,111 @@ class RecordingWorksheet(_Probe):
         object.__getattribute__(self, "_log").append((f"{path}.merge", ref))
 
     def add_chart(self, chart, anchor: str) -> None:
-        """Keep the chart as its part's XML, written as openpyxl's ExcelWriter writes it."""
+        """Keep the chart as its part's XML, written as openpyxl's ExcelWriter writes it
+        (``chart`` an openpyxl chart or a `RecordedChart`)."""
         path = object.__getattribute__(self, "_path")
         object.__getattribute__(self, "_log").append((f"{path}.add_chart()", fingerprint(anchor)))
-        self.charts.append(_chart_xml(chart))
+        xml = chart.xml() if isinstance(chart, RecordedChart) else _chart_xml(chart)
+        if xml is None:
+            raise ValueError("a recorded chart's caches are not its skeleton's")
+        self.charts.append(xml)
 
+
+
+class PendingPoints(NumData):
+    """A chart series' point cache in a recording: an empty ``numCache`` whose points
+    `RecordingWorksheet.add_chart` writes as text into the chart's XML, as openpyxl would
+    write them (``<pt idx="0"><v>1.5</v></pt>``, the value as ``safe_string``), instead
+    of one openpyxl object per point.  Finite values only."""
+
+    # openpyxl's metaclass derives these from the class's own descriptors: a subclass has none.
+    __attrs__ = NumData.__attrs__
+    __nested__ = NumData.__nested__
+    __elements__ = NumData.__elements__
+
+    def __init__(self, values: list[float]) -> None:
+        super().__init__(formatCode="General", ptCount=len(values))
+        self.values = values
+        self.points = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
+                              for i, v in enumerate(values)).encode()
+
+
+_END_OF_CACHE = re.compile(rb"</(?:[A-Za-z0-9_]+:)?numCache>")
+
+
+def _pending(chart) -> list[PendingPoints]:
+    """The chart's pending point caches, in the order its XML holds them."""
+    pending = []
+    for series in chart.series:
+        for axis in (series.cat, series.val, series.xVal, series.yVal):
+            cache = getattr(getattr(axis, "numRef", None), "numCache", None)
+            if cache is not None:
+                if not isinstance(cache, PendingPoints):
+                    return []  # a real cache among them: the order argument no longer holds
+                pending.append(cache)
+    return pending
+
+
+def _with_points(xml: bytes, pending: list[PendingPoints]) -> bytes | None:
+    """``xml``, a chart part with empty point caches, holding ``pending``'s points; None
+    when its caches are not these."""
+    ends = list(_END_OF_CACHE.finditer(xml))
+    if len(ends) != len(pending):
+        return None
+    pieces, at = [], 0
+    for cache, end in zip(pending, ends, strict=True):
+        pieces += [xml[at:end.start()], cache.points]
+        at = end.start()
+    pieces.append(xml[at:])
+    return b"".join(pieces)
 
 
 def _chart_xml(chart) -> bytes:
-    """The chart's part as openpyxl's ExcelWriter writes it.  Not memoised: a chart carries
-    its series' points as a cache, which differ from student to student."""
+    """The chart's part as openpyxl's ExcelWriter writes it, its pending caches' points
+    written as text."""
+    xml = tostring(chart._write())  # noqa: SLF001
+    pending = _pending(chart)
+    if not pending:
+        return xml
+    filled = _with_points(xml, pending)
+    if filled is not None:
+        return filled
+    for series in chart.series:  # not the caches we wrote: write every point the slow way
+        for axis in (series.cat, series.val, series.xVal, series.yVal):
+            ref = getattr(axis, "numRef", None)
+            if isinstance(getattr(ref, "numCache", None), PendingPoints):
+                ref.numCache = _real_points(ref.numCache)
     return tostring(chart._write())  # noqa: SLF001
+
+
+class RecordedChart:
+    """A chart of a recording already as its part: ``skeleton``, the chart's XML with empty
+    point caches (the same for every student whose chart has the same inputs), and the
+    student's ``caches``, in the order of the XML."""
+
+    def __init__(self, skeleton: bytes, caches: list[PendingPoints]) -> None:
+        self.skeleton = skeleton
+        self.caches = caches
+
+    def xml(self) -> bytes | None:
+        return _with_points(self.skeleton, self.caches)
+
+
+def chart_skeleton(chart, caches: list[PendingPoints]) -> RecordedChart | None:
+    """``chart`` as a `RecordedChart` whose caches are ``caches`` (every cache of the chart,
+    in the order of its series), or None when they are not."""
+    pending = _pending(chart)
+    if not caches or len(pending) != len(caches) \
+            or any(a is not b for a, b in zip(pending, caches, strict=True)):
+        return None
+    return RecordedChart(tostring(chart._write()), caches)  # noqa: SLF001
+
+
+def _real_points(pending: PendingPoints) -> NumData:
+    from openpyxl.chart.data_source import NumVal
+
+    return NumData(formatCode="General", ptCount=len(pending.values),
+                   pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(pending.values)])
 
 
 class RecordingWorkbook(_Probe):

@@ -10,6 +10,7 @@ instead of an equation label (see `_trendline`).  The ψ axis is at the bottom
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import NumData, NumVal
@@ -18,6 +19,13 @@ from openpyxl.chart.trendline import Trendline
 from openpyxl.drawing.line import LineProperties
 
 from ..layout import BuildContext, Sheet, cell_ref
+from ..recording import (
+    PendingPoints,
+    RecordedChart,
+    RecordingWorkbook,
+    RecordingWorksheet,
+    chart_skeleton,
+)
 
 __all__ = ["add_swing_charts", "comparison_chart", "projection_chart", "CHART_ROWS"]
 
@@ -66,17 +74,64 @@ def _residual_axis(dk) -> tuple[float, float]:
     return -bound, bound
 
 
+_TRACES: list[list] = []
+"""The `_points` calls of the charts `_made_once` is making (innermost last)."""
+
+_MADE: dict[tuple, tuple[bytes, list]] = {}
+"""A chart's inputs → its XML with empty point caches and where its points come from."""
+_MADE_KEPT = 512
+
+
+def _made_once(ctx: BuildContext, key: tuple, make: Callable[[], ScatterChart]):
+    """``make()``, a chart; in a recording, the chart's part as a `RecordedChart`, whose
+    XML without points is written once per ``key`` in this process and whose points are
+    read from this workbook's cells.  ``key`` names every input of ``make`` but the values
+    of the cells its series cache (texts, sheet titles, rows, columns, axis bounds)."""
+    book = ctx.workbook
+    if not isinstance(book, RecordingWorkbook):
+        return make()
+    made = _MADE.get(key)
+    if made is not None:
+        skeleton, sources = made
+        caches = [_points(ctx, book[title], col, first, last)
+                  for title, col, first, last in sources]
+        if all(isinstance(cache, PendingPoints) for cache in caches):
+            return RecordedChart(skeleton, caches)
+    _TRACES.append([])
+    try:
+        chart = make()
+    finally:
+        trace = _TRACES.pop()
+    caches = [cache for _, cache in trace]
+    recorded = None if None in caches else chart_skeleton(chart, caches)
+    if recorded is None:
+        return chart
+    if len(_MADE) >= _MADE_KEPT:
+        _MADE.clear()
+    _MADE[key] = (recorded.skeleton, [source for source, _ in trace])
+    return recorded
+
+
 def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData | None:
     """The cached points of a chart series over rows ``first``–``last`` of column ``col``:
     the cached value of each formula (`BuildContext.cached`) or the plain number written
-    there; None when a cell has neither (an exercise's empty answers)."""
+    there; None when a cell has neither (an exercise's empty answers).  A recording gets
+    them as `PendingPoints`, written as text with the chart."""
     cached = ctx.cached.get(ws.title, {})
-    points = []
-    for index, row in enumerate(range(first, last + 1)):
+    values = []
+    for row in range(first, last + 1):
         value = cached.get(cell_ref(col, row), ws.cell(row=row, column=col).value)
         if isinstance(value, bool) or not isinstance(value, int | float):
             return None
-        points.append(NumVal(idx=index, v=repr(float(value))))
+        values.append(float(value))
+    if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, values)):
+        pending = PendingPoints(values)
+        if _TRACES:
+            _TRACES[-1].append(((ws.title, col, first, last), pending))
+        return pending
+    if _TRACES:
+        _TRACES[-1].append(((ws.title, col, first, last), None))
+    points = [NumVal(idx=index, v=repr(value)) for index, value in enumerate(values)]
     return NumData(formatCode="General", ptCount=len(points), pt=points)
 
 
@@ -124,59 +179,89 @@ def _trendline(ctx: BuildContext, n: int, order: int) -> Trendline:
 def add_swing_charts(ctx: BuildContext, sh: Sheet, n: int, lay, comp, row: int) -> int:
     """δ with its trendline and the residual δk, side by side from ``row``; returns the last row."""
     ws = sh.ws
-    chart = _chart(ctx.t("chart.delta", n=n), ctx.t("chart.psi"), ctx.t("chart.delta_axis"),
-                   18.5, CHART_HEIGHT)
-    series = _series(ctx, ws, lay.col["delta"], lay.first, lay.last, ctx.t("chart.delta_series"),
-                     _COLOURS[0], line=False)
-    series.trendline = _trendline(ctx, n, comp.order_used)
-    chart.series.append(series)
-    chart.y_axis.scaling.min, chart.y_axis.scaling.max = _deviation_axis(comp.table.delta)
-    ws.add_chart(chart, f"A{row}")
+    bounds = _deviation_axis(comp.table.delta)
+    trendline = _trendline(ctx, n, comp.order_used)
 
-    residual = _chart(ctx.t("chart.residual", n=n), ctx.t("chart.psi"),
-                      ctx.t("chart.residual_axis"), 16.5, CHART_HEIGHT)
-    residual.y_axis.number_format = "0.00"
-    if not ctx.exercise:  # in an exercise the bounds would tell the size of the answers
-        residual.y_axis.scaling.min, residual.y_axis.scaling.max = _residual_axis(comp.table.dk)
-    residual.series.append(_series(ctx, ws, lay.col["dk"], lay.first, lay.last,
-                                   ctx.t("chart.residual_series"), _COLOURS[2], line=True))
-    ws.add_chart(residual, f"J{row}")
+    def deviation() -> ScatterChart:
+        chart = _chart(ctx.t("chart.delta", n=n), ctx.t("chart.psi"), ctx.t("chart.delta_axis"),
+                       18.5, CHART_HEIGHT)
+        series = _series(ctx, ws, lay.col["delta"], lay.first, lay.last,
+                         ctx.t("chart.delta_series"), _COLOURS[0], line=False)
+        series.trendline = trendline
+        chart.series.append(series)
+        chart.y_axis.scaling.min, chart.y_axis.scaling.max = bounds
+        return chart
+
+    ws.add_chart(_made_once(ctx, ("deviation", ctx.lang, ws.title, n, lay.col["delta"], lay.first,
+                                  lay.last, trendline.name, trendline.order, bounds), deviation),
+                 f"A{row}")
+
+    # in an exercise the bounds would tell the size of the answers
+    residual_bounds = None if ctx.exercise else _residual_axis(comp.table.dk)
+
+    def residual() -> ScatterChart:
+        chart = _chart(ctx.t("chart.residual", n=n), ctx.t("chart.psi"),
+                       ctx.t("chart.residual_axis"), 16.5, CHART_HEIGHT)
+        chart.y_axis.number_format = "0.00"
+        if residual_bounds is not None:
+            chart.y_axis.scaling.min, chart.y_axis.scaling.max = residual_bounds
+        chart.series.append(_series(ctx, ws, lay.col["dk"], lay.first, lay.last,
+                                    ctx.t("chart.residual_series"), _COLOURS[2], line=True))
+        return chart
+
+    ws.add_chart(_made_once(ctx, ("residual", ctx.lang, ws.title, n, lay.col["dk"], lay.first,
+                                  lay.last, residual_bounds), residual),
+                 f"J{row}")
     return row + CHART_ROWS
 
 
-def comparison_chart(ctx: BuildContext, sheets: dict[int, tuple[object, object]]) -> ScatterChart:
-    """δk against ψ of every swing in one chart; ``sheets`` maps N → (worksheet, layout)."""
-    chart = _chart(ctx.t("chart.compare"), ctx.t("chart.psi"), ctx.t("chart.residual_axis"),
-                   24, 12)
-    chart.y_axis.number_format = "0.00"
-    for i, (n, (ws, lay)) in enumerate(sheets.items()):
-        chart.series.append(_series(ctx, ws, lay.col["dk"], lay.first, lay.last,
-                                    ctx.t("chart.compare_series", n=n),
-                                    _COLOURS[i % len(_COLOURS)], line=True,
-                                    marker=("circle", "square", "triangle", "diamond", "x")[i % 5]))
-    return chart
+def comparison_chart(ctx: BuildContext, sheets: dict[int, tuple[object, object]]):
+    """δk against ψ of every swing in one chart; ``sheets`` maps N → (worksheet, layout).
+    In a recording, the chart's part (`RecordedChart`)."""
+
+    def make() -> ScatterChart:
+        chart = _chart(ctx.t("chart.compare"), ctx.t("chart.psi"), ctx.t("chart.residual_axis"),
+                       24, 12)
+        chart.y_axis.number_format = "0.00"
+        for i, (n, (ws, lay)) in enumerate(sheets.items()):
+            chart.series.append(_series(ctx, ws, lay.col["dk"], lay.first, lay.last,
+                                        ctx.t("chart.compare_series", n=n),
+                                        _COLOURS[i % len(_COLOURS)], line=True,
+                                        marker=("circle", "square", "triangle", "diamond",
+                                                "x")[i % 5]))
+        return chart
+
+    return _made_once(ctx, ("comparison", ctx.lang, *((n, ws.title, lay.col["dk"], lay.first,
+                                                        lay.last)
+                                                       for n, (ws, lay) in sheets.items())), make)
 
 
 def projection_chart(ctx: BuildContext, title: str, x_title: str, y_title: str,
-                     series: list[tuple]) -> ScatterChart:
+                     series: list[tuple]):
     """Points of y against x, one series per (worksheet, x column, y column, first row,
-    last row, title): e.g. two projections of raw and calibrated magnetometer samples."""
-    chart = _chart(title, x_title, y_title, 13.5, 11)
-    chart.x_axis.scaling.min = chart.x_axis.scaling.max = None
-    chart.x_axis.majorUnit = None
-    chart.x_axis.number_format = chart.y_axis.number_format = "0"
-    for i, (ws, x_col, y_col, first, last, name) in enumerate(series):
-        values = Reference(ws, min_col=y_col, min_row=first, max_row=last)
-        xs = Reference(ws, min_col=x_col, min_row=first, max_row=last)
-        points = Series(values, xs, title=name)
-        points.xVal.numRef.numCache = _points(ctx, ws, x_col, first, last)
-        points.yVal.numRef.numCache = _points(ctx, ws, y_col, first, last)
-        colour = _COLOURS[i % len(_COLOURS)]
-        points.marker.symbol = ("circle", "triangle")[i % 2]
-        points.marker.size = 5
-        points.marker.graphicalProperties = GraphicalProperties(solidFill=colour)
-        points.marker.graphicalProperties.line.solidFill = colour
-        points.graphicalProperties = GraphicalProperties(ln=LineProperties(noFill=True))
-        points.smooth = False
-        chart.series.append(points)
-    return chart
+    last row, title): e.g. two projections of raw and calibrated magnetometer samples.
+    In a recording, the chart's part (`RecordedChart`)."""
+
+    def make() -> ScatterChart:
+        chart = _chart(title, x_title, y_title, 13.5, 11)
+        chart.x_axis.scaling.min = chart.x_axis.scaling.max = None
+        chart.x_axis.majorUnit = None
+        chart.x_axis.number_format = chart.y_axis.number_format = "0"
+        for i, (ws, x_col, y_col, first, last, name) in enumerate(series):
+            values = Reference(ws, min_col=y_col, min_row=first, max_row=last)
+            xs = Reference(ws, min_col=x_col, min_row=first, max_row=last)
+            points = Series(values, xs, title=name)
+            points.xVal.numRef.numCache = _points(ctx, ws, x_col, first, last)
+            points.yVal.numRef.numCache = _points(ctx, ws, y_col, first, last)
+            colour = _COLOURS[i % len(_COLOURS)]
+            points.marker.symbol = ("circle", "triangle")[i % 2]
+            points.marker.size = 5
+            points.marker.graphicalProperties = GraphicalProperties(solidFill=colour)
+            points.marker.graphicalProperties.line.solidFill = colour
+            points.graphicalProperties = GraphicalProperties(ln=LineProperties(noFill=True))
+            points.smooth = False
+            chart.series.append(points)
+        return chart
+
+    return _made_once(ctx, ("projection", title, x_title, y_title,
+                            *((ws.title, *rest) for ws, *rest in series)), make)
