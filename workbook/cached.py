@@ -17,7 +17,7 @@ import re
 from collections.abc import Mapping
 from xml.sax.saxutils import escape
 
-__all__ = ["CachedValues", "ERROR_VALUES", "fill_cached_values", "saved_values"]
+__all__ = ["CachedValues", "ERROR_VALUES", "cached_cell", "fill_cached_values", "saved_values"]
 
 CachedValues = Mapping[str, Mapping[str, object]]
 """Sheet title → cell reference ('B7') → the value its formula gives."""
@@ -47,30 +47,37 @@ def _typed(value: object) -> tuple[str, str] | None:
     return "", repr(number)  # the shortest text that reads back as the same double
 
 
+def _cached(match: re.Match, value: object) -> str:
+    """The ``<c>`` element ``match`` holding ``value`` cached, when it is a formula cell."""
+    if value is None:
+        return match.group(0)
+    typed = _typed(value)
+    if typed is None:
+        return match.group(0)
+    kind, text = typed
+    content = match.group(3)
+    if content is None or not content.strip():
+        formula = ""  # a member of an array formula, written as a styled empty cell
+    elif "<f" in content:
+        formula = _VALUE.sub("", content)
+    else:
+        return match.group(0)  # a plain value: not ours to change
+    attributes = _TYPE.sub("", match.group(2)) + kind
+    return f'<c r="{match.group(1)}"{attributes}>{formula}<v>{text}</v></c>'
+
+
 def fill_cached_values(xml: str, values: Mapping[str, object]) -> str:
     """The worksheet part ``xml`` with ``values`` cached in its formula cells."""
     if not values:
         return xml
+    return _CELL.sub(lambda match: _cached(match, values.get(match.group(1))), xml)
 
-    def cache(match: re.Match) -> str:
-        value = values.get(match.group(1))
-        if value is None:
-            return match.group(0)
-        typed = _typed(value)
-        if typed is None:
-            return match.group(0)
-        kind, text = typed
-        content = match.group(3)
-        if content is None or not content.strip():
-            formula = ""  # a member of an array formula, written as a styled empty cell
-        elif "<f" in content:
-            formula = _VALUE.sub("", content)
-        else:
-            return match.group(0)  # a plain value: not ours to change
-        attributes = _TYPE.sub("", match.group(2)) + kind
-        return f'<c r="{match.group(1)}"{attributes}>{formula}<v>{text}</v></c>'
 
-    return _CELL.sub(cache, xml)
+def cached_cell(element: str, value: object) -> str | None:
+    """One ``<c>`` element of a worksheet part as `fill_cached_values` writes it with
+    ``value`` cached (None: no cached value); None when ``element`` is not one cell."""
+    match = _CELL.fullmatch(element)
+    return None if match is None else _cached(match, value)
 
 
 def saved_values(formulas, values) -> dict[str, dict[str, object]]:

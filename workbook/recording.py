@@ -17,6 +17,7 @@ by its type.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterator
 
@@ -53,6 +54,8 @@ def same_value(a: object, b: object) -> bool:
     """Whether two cell values write the same XML."""
     if type(a) is not type(b):
         return False
+    if isinstance(a, float):  # 0.0 == -0.0, but openpyxl writes "0" and "-0"
+        return a == b and (a != 0.0 or math.copysign(1.0, a) == math.copysign(1.0, b))
     if isinstance(a, _PLAIN):
         return a == b
     return fingerprint(a) == fingerprint(b)
@@ -158,9 +161,12 @@ class CellRecord:
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
-        kind = self.data_type if self._value is not None else ""
-        return (kind, self.style, self.number_format, self.quotePrefix,
-                tuple((k, fingerprint(v)) for k, v in self._extra()))
+        attributes = self.__dict__
+        kind = attributes["data_type"] if attributes["_value"] is not None else ""
+        extra = () if len(attributes) == len(self._KNOWN) else \
+            tuple((k, fingerprint(v)) for k, v in self._extra())
+        return (kind, attributes["style"], attributes["number_format"],
+                attributes["quotePrefix"], extra)
 
 
 class RecordingWorksheet(_Probe):

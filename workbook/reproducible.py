@@ -26,8 +26,10 @@ import io
 import os
 import re
 import zipfile
+import zlib
 from collections.abc import Mapping
 from pathlib import Path
+from typing import NamedTuple
 
 from openpyxl.drawing.spreadsheet_drawing import SpreadsheetDrawing
 from openpyxl.workbook.workbook import Workbook
@@ -42,6 +44,8 @@ from .textcells import clean_text
 
 __all__ = [
     "DEFAULT_TIMESTAMP",
+    "Deflated",
+    "deflated",
     "finished_part",
     "sheet_values",
     "reproducible_timestamp",
@@ -133,6 +137,39 @@ class _FixedTimeZip(zipfile.ZipFile):
     def add_finished(self, name: str, data: bytes) -> None:
         """Add a part that already is as it goes into the archive (`finished_part`)."""
         super().writestr(self._member(name), data, compresslevel=_COMPRESS_LEVEL)
+
+    def add_deflated(self, name: str, part: Deflated) -> None:
+        """Add a finished part already compressed (`deflated`): the bytes `add_finished`
+        writes for it, without compressing it again.  Follows ``ZipFile.writestr`` on a
+        seekable file (the header then holds the CRC and the sizes; no data descriptor)."""
+        member = self._member(name)
+        member.file_size = part.size
+        if part.size * 1.05 > zipfile.ZIP64_LIMIT:  # writestr would write ZIP64 fields
+            raise ValueError(f"{name}: too large to add already compressed")
+        member.compress_size, member.CRC, member.flag_bits = len(part.data), part.crc, 0
+        self.fp.seek(self.start_dir)
+        member.header_offset = self.fp.tell()
+        self._writecheck(member)
+        self._didModify = True
+        self.fp.write(member.FileHeader(False))
+        self.fp.write(part.data)
+        self.start_dir = self.fp.tell()
+        self.filelist.append(member)
+        self.NameToInfo[name] = member
+
+
+class Deflated(NamedTuple):
+    """A finished part as `_FixedTimeZip` compresses it: its size, CRC-32 and deflate data."""
+
+    size: int
+    crc: int
+    data: bytes
+
+
+def deflated(data: bytes) -> Deflated:
+    """``data`` compressed as ``_FixedTimeZip.add_finished`` compresses it."""
+    compressor = zlib.compressobj(_COMPRESS_LEVEL, zlib.DEFLATED, -15)  # as zipfile does
+    return Deflated(len(data), zlib.crc32(data), compressor.compress(data) + compressor.flush())
 
 
 def finished_part(name: str, data: bytes,

@@ -29,11 +29,13 @@ from openpyxl.compat import safe_string
 from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
-from .cached import CachedValues
+from .cached import CachedValues, cached_cell
 from .recording import RecordingWorkbook, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
+    Deflated,
     _FixedTimeZip,
     clean_properties,
+    deflated,
     finished_part,
     sheet_values,
     stamp_properties,
@@ -77,23 +79,37 @@ def _splice(element: bytes, data_type: str, value: object) -> bytes | None:
 
 @dataclass
 class _Sheet:
-    """One sheet of the first exercise: its title, part, XML and cells."""
+    """One sheet of the first exercise: its title, its part as the archive holds it, and
+    its cells."""
 
     title: str
     part: str
-    xml: bytes
-    cells: dict[tuple[int, int], tuple[object, str, tuple]]
-    """(row, column) → (value, data type, signature) as the builders wrote it."""
+    finished: bytes
+    """The part as the archive holds it (`finished_part`, the cached values in it)."""
+    deflated: Deflated
+    cells: dict[tuple[int, int], tuple[object, str, tuple, object]]
+    """(row, column) → (value, data type, signature, cached value) as the builders wrote it."""
+    addresses: dict[tuple[int, int], str]
+    raw: dict[tuple[int, int], bytes]
+    """(row, column) → that cell's ``<c>`` element as openpyxl wrote it."""
     spans: dict[tuple[int, int], tuple[int, int]]
-    """(row, column) → the byte span of that cell's ``<c>`` element in ``xml``."""
+    """(row, column) → the byte span of that cell's ``<c>`` element in ``finished``."""
 
 
 def _address(key: tuple[int, int]) -> str:
     return f"{get_column_letter(key[1])}{key[0]}"
 
 
-def _cells(ws) -> dict[tuple[int, int], tuple[object, str, tuple]]:
-    return {key: (cell.value, cell.data_type, cell.signature()) for key, cell in ws.cells.items()}
+def _elements(xml: bytes) -> dict[str, tuple[int, int]]:
+    return {m.group(1).decode(): m.span() for m in _CELL.finditer(xml)}
+
+
+def _finished_cell(element: bytes, cached: object) -> bytes | None:
+    """A cell's element as `finished_part` makes it: its cached value filled in."""
+    if cached is None:
+        return element
+    finished = cached_cell(element.decode("utf-8"), cached)
+    return None if finished is None else finished.encode("utf-8")
 
 
 def _document_parts(recording: RecordingWorkbook) -> dict[str, bytes]:
@@ -127,22 +143,23 @@ class ExerciseStamp:
             self._date_time = archive.infolist()[0].date_time
         self._names = list(raw)
         self._parts = raw  # as openpyxl wrote them, before `finished_part`
-        # The parts no student changes, finished once.
-        self._finished = {name: finished_part(name, xml, {}) for name, xml in raw.items()
-                          if not name.startswith(("xl/worksheets/sheet", "xl/charts/chart"))}
+        # Every part as the first exercise's archive holds it, compressed once: a student's
+        # part that is the same bytes goes in as it is.
+        values = sheet_values(recording.worksheets, cached)
+        finished = {name: finished_part(name, xml, values) for name, xml in raw.items()}
+        self._deflated = {name: (xml, deflated(xml)) for name, xml in finished.items()}
         self._log = list(recording.log)
         self._sheets: list[_Sheet] = []
         for number, ws in enumerate(recording.worksheets, start=1):
             part = f"xl/worksheets/sheet{number}.xml"
-            xml = self._parts.get(part)
-            if xml is None:
+            if part not in raw:
                 self._refuse(f"no part {part} for sheet {ws.title!r}")
                 return
-            by_address = {m.group(1).decode(): m.span() for m in _CELL.finditer(xml)}
-            cells = _cells(ws)
-            spans = {key: by_address[_address(key)] for key in cells if _address(key) in by_address}
-            self._sheets.append(_Sheet(ws.title, part, xml, cells, spans))
-        self._check_own_cells()
+            sheet = self._sheet(ws, part, raw[part], finished[part],
+                                (cached or {}).get(ws.title, {}))
+            if sheet is None:
+                return
+            self._sheets.append(sheet)
         for name, xml in _document_parts(recording).items():
             if self.usable and xml != self._parts.get(name):
                 self._refuse(f"its part {name} is not reproduced")
@@ -152,20 +169,32 @@ class ExerciseStamp:
     def _refuse(self, reason: str) -> None:
         self.usable, self.reason = False, reason
 
-    def _check_own_cells(self) -> None:
-        """Splicing the first exercise's own values back must give its own bytes."""
-        for sheet in self._sheets:
-            for key, (value, data_type, _) in sheet.cells.items():
-                if value is None or data_type not in ("n", "s"):
-                    continue
-                span = sheet.spans.get(key)
-                if span is None:
-                    self._refuse(f"{sheet.title}!{_address(key)} is not in {sheet.part}")
-                    return
-                element = sheet.xml[span[0]:span[1]]
-                if _splice(element, data_type, value) != element:
-                    self._refuse(f"{sheet.title}!{_address(key)} is not reproduced by splicing")
-                    return
+    def _sheet(self, ws, part: str, raw: bytes, finished: bytes, cached) -> _Sheet | None:
+        """The sheet ``ws`` of the first exercise; None (and refused) unless splicing its
+        own values back into its cells gives its own bytes."""
+        addresses = {key: _address(key) for key in ws.cells}
+        in_raw, in_finished = _elements(raw), _elements(finished)
+        if set(addresses.values()) != in_raw.keys() or in_raw.keys() != in_finished.keys():
+            self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
+            return None
+        cells, elements, spans = {}, {}, {}
+        for key, cell in ws.cells.items():
+            address = addresses[key]
+            start, end = in_raw[address]
+            element = raw[start:end]
+            spans[key] = span = in_finished[address]
+            value, data_type = cell.value, cell.data_type
+            if value is not None and data_type in ("n", "s") \
+                    and _splice(element, data_type, value) != element:
+                self._refuse(f"{ws.title}!{address} is not reproduced by splicing")
+                return None
+            if _finished_cell(element, cached.get(address)) != finished[span[0]:span[1]]:
+                self._refuse(f"{ws.title}!{address} is not reproduced with its cached value")
+                return None
+            cells[key] = (value, data_type, cell.signature(), cached.get(address))
+            elements[key] = element
+        return _Sheet(ws.title, part, finished, deflated(finished), cells, addresses, elements,
+                      spans)
 
     def stamp(self, recording: RecordingWorkbook, cached: CachedValues | None) -> bytes | None:
         """The bytes of the workbook ``recording`` describes with the cached values
@@ -174,37 +203,44 @@ class ExerciseStamp:
         if not self.usable or recording.log != self._log \
                 or len(recording.worksheets) != len(self._sheets):
             return None
-        parts = dict(self._parts)
+        parts: dict[str, bytes] = {}
         for ws, sheet in zip(recording.worksheets, self._sheets, strict=True):
             if ws.title != sheet.title or ws.cells.keys() != sheet.cells.keys():
                 return None
+            values = (cached or {}).get(ws.title, {})
             edits = []
             for key, cell in ws.cells.items():
-                before, _, signature = sheet.cells[key]
+                before, _, signature, before_cached = sheet.cells[key]
                 if cell.signature() != signature:
                     return None
-                if same_value(cell.value, before):
+                now_cached = values.get(sheet.addresses[key])
+                same = same_value(cell.value, before)
+                if same and same_value(now_cached, before_cached):
                     continue
-                span = sheet.spans.get(key)
-                element = None if span is None else _splice(sheet.xml[span[0]:span[1]],
-                                                            cell.data_type, cell.value)
+                element = sheet.raw[key]
+                if not same:
+                    element = _splice(element, cell.data_type, cell.value)
+                    if element is None:
+                        return None
+                element = _finished_cell(element, now_cached)
                 if element is None:
                     return None
-                edits.append((span, element))
+                edits.append((sheet.spans[key], element))
             if edits:
-                parts[sheet.part] = _apply(sheet.xml, edits)
+                parts[sheet.part] = _apply(sheet.finished, edits)
         documents = _document_parts(recording)
         if documents.keys() != self._documents:
             return None
-        parts.update(documents)
-        values = sheet_values(recording.worksheets, cached)
+        for name, xml in documents.items():
+            if xml != self._parts[name]:
+                parts[name] = finished_part(name, xml, {})
         out = io.BytesIO()
         with _FixedTimeZip(out, self._date_time) as archive:
             for name in self._names:
-                finished = self._finished.get(name)
-                if finished is None or name in documents:
-                    finished = finished_part(name, parts[name], values)
-                archive.add_finished(name, finished)
+                if name in parts:
+                    archive.add_finished(name, parts[name])
+                else:
+                    archive.add_deflated(name, self._deflated[name][1])
         return out.getvalue()
 
 
