@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 from openpyxl import Workbook
@@ -140,8 +141,12 @@ def build_workbook(scenario: Scenario, *, lang: str = "en", mode: str = "solutio
     if mode not in MODES:
         raise WorkbookError(f"mode {mode!r} is unknown; choose one of {', '.join(MODES)}")
     results = solve(scenario, methods=mode != "exercise")  # exercises lack the Methods sheet
-    wb = RecordingWorkbook() if record else Workbook()
-    styles.register_styles(wb)
+    if record:
+        wb = RecordingWorkbook()
+        wb.log.extend(_registered_styles())
+    else:
+        wb = Workbook()
+        styles.register_styles(wb)
     ctx = BuildContext(wb, Ledger(), results, lang=lang, mode=mode,
                        identity=dict(identity) if identity else None)
     for builder in sheets:
@@ -158,6 +163,14 @@ def build_workbook(scenario: Scenario, *, lang: str = "en", mode: str = "solutio
     # replace them (Excel's Protected View, which does not calculate, shows the cached ones).
     wb.calculation.fullCalcOnLoad = True
     return BuiltWorkbook(wb, ctx.ledger, results, ctx.names, mode, lang, ctx.cached)
+
+
+@cache
+def _registered_styles() -> tuple:
+    """What `styles.register_styles` logs on a recording: the same for every build."""
+    probe = RecordingWorkbook()
+    styles.register_styles(probe)
+    return tuple(probe.log)
 
 
 def write_workbook(built: BuiltWorkbook, path: str | Path, *, force: bool = False) -> Path:

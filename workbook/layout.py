@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from copy import copy
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 from openpyxl.utils.cell import coordinate_to_tuple, get_column_letter, range_boundaries
@@ -48,6 +49,10 @@ def cell_ref(col: int, row: int) -> str:
     return f"{get_column_letter(col)}{row}"
 
 
+_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
+"""'B7' → (7, 2), remembered: the builders address the same cells for every student."""
+
+
 def _quoted(title: str) -> str:
     return "'" + title.replace("'", "''") + "'"
 
@@ -79,8 +84,8 @@ class BuildContext:
             cell.style = style
             cell.number_format = number_format
             self._styles[key] = copy(cell._style)  # noqa: SLF001
-        else:
-            cell._style = copy(cached)  # noqa: SLF001
+        else:  # a recording's style is a tuple, which needs no copy
+            cell._style = cached if type(cached) is tuple else copy(cached)  # noqa: SLF001
 
     @property
     def exercise(self) -> bool:
@@ -135,8 +140,7 @@ class Sheet:
 
     def cell(self, ref: str):
         """The cell at ``ref`` ('B7'), by row and column (cheaper than ``ws[ref]``)."""
-        row, column = coordinate_to_tuple(ref)
-        return self.ws.cell(row=row, column=column)
+        return self.ws.cell(*_coordinates(ref))
 
     # -- plain cells -------------------------------------------------------------------
     def text(self, ref: str, text: str, style: str | None = None):

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Iterator
+from functools import lru_cache
 
 from openpyxl.chart.data_source import NumData
 from openpyxl.compat import safe_string
@@ -34,6 +35,7 @@ __all__ = ["CellRecord", "PendingPoints", "RecordedChart", "RecordingWorkbook", 
            "chart_skeleton", "fingerprint", "same_value"]
 
 _PLAIN = (bool, str, type(None), *NUMERIC_TYPES)
+_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
 
 
 def fingerprint(value: object) -> str:
@@ -137,7 +139,13 @@ class CellRecord:
     @value.setter
     def value(self, value: object) -> None:
         self._value = value
-        self.data_type = _data_type(value)
+        kind = type(value)  # the common types first, as `_data_type` decides them
+        if kind is float or kind is int or value is None:
+            self.data_type = "n"
+        elif kind is str:
+            self.data_type = "f" if value.startswith("=") and len(value) > 1 else "s"
+        else:
+            self.data_type = _data_type(value)
 
     @property
     def _style(self) -> tuple:
@@ -200,8 +208,7 @@ class RecordingWorksheet(_Probe):
         return record
 
     def __getitem__(self, ref: str) -> CellRecord:
-        row, column = coordinate_to_tuple(ref)
-        return self.cell(row, column)
+        return self.cell(*_coordinates(ref))
 
     def __setitem__(self, ref: str, value: object) -> None:
         self[ref].value = value
