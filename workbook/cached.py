@@ -17,7 +17,8 @@ import re
 from collections.abc import Mapping
 from xml.sax.saxutils import escape
 
-__all__ = ["CachedValues", "ERROR_VALUES", "cached_cell", "fill_cached_values", "saved_values"]
+__all__ = ["CachedValues", "ERROR_VALUES", "cached_cell", "cached_form", "fill_cached_values",
+           "saved_values"]
 
 CachedValues = Mapping[str, Mapping[str, object]]
 """Sheet title → cell reference ('B7') → the value its formula gives."""
@@ -29,8 +30,9 @@ _TYPE = re.compile(r'\st="[^"]*"')
 _VALUE = re.compile(r"<v\s*/>$|<v>[^<]*</v>$")
 
 
-def _typed(value: object) -> tuple[str, str] | None:
-    """(type attribute, ``<v>`` text) of ``value``, or None when it cannot be cached."""
+def cached_form(value: object) -> tuple[str, str] | None:
+    """(type attribute, ``<v>`` text) of ``value`` cached in a formula cell, or None when
+    it cannot be cached."""
     if isinstance(value, bool):
         return ' t="b"', "1" if value else "0"
     if isinstance(value, str):
@@ -51,7 +53,7 @@ def _cached(match: re.Match, value: object) -> str:
     """The ``<c>`` element ``match`` holding ``value`` cached, when it is a formula cell."""
     if value is None:
         return match.group(0)
-    typed = _typed(value)
+    typed = cached_form(value)
     if typed is None:
         return match.group(0)
     kind, text = typed

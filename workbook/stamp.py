@@ -29,7 +29,7 @@ from openpyxl.compat import safe_string
 from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
-from .cached import CachedValues, cached_cell
+from .cached import CachedValues, cached_cell, cached_form
 from .recording import RecordingWorkbook, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
     Deflated,
@@ -47,6 +47,7 @@ __all__ = ["ExerciseStamp"]
 _CELL = re.compile(rb'<c r="([A-Z]+[0-9]+)"[^>]*?(?:/>|>(.*?)</c>)', re.DOTALL)
 _NUMBER = re.compile(rb"<v>([^<]*)</v>")
 _TEXT = re.compile(rb"<t(?: [^>]*)?>(.*?)</t>|<t(?: [^>]*)?/>", re.DOTALL)
+_VALUE_END = b"</v></c>"
 _CUSTOM = "docProps/custom.xml"
 _CORE = "docProps/core.xml"
 
@@ -94,6 +95,10 @@ class _Sheet:
     """(row, column) → that cell's ``<c>`` element as openpyxl wrote it."""
     spans: dict[tuple[int, int], tuple[int, int]]
     """(row, column) → the byte span of that cell's ``<c>`` element in ``finished``."""
+    formulas: dict[tuple[int, int], tuple[str, bytes]]
+    """(row, column) of a formula cell with a cached value → (the value's type attribute,
+    its finished element up to the value's text): another value of that type is written
+    by appending its text and ``</v></c>`` (`workbook.cached`)."""
 
 
 def _address(key: tuple[int, int]) -> str:
@@ -177,7 +182,7 @@ class ExerciseStamp:
         if set(addresses.values()) != in_raw.keys() or in_raw.keys() != in_finished.keys():
             self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
             return None
-        cells, elements, spans = {}, {}, {}
+        cells, elements, spans, formulas = {}, {}, {}, {}
         for key, cell in ws.cells.items():
             address = addresses[key]
             start, end = in_raw[address]
@@ -193,8 +198,12 @@ class ExerciseStamp:
                 return None
             cells[key] = (value, data_type, cell.signature(), cached.get(address))
             elements[key] = element
+            form = cached_form(cached[address]) if cached.get(address) is not None else None
+            done = finished[span[0]:span[1]]
+            if form is not None and done != element and done.endswith(_VALUE_END):
+                formulas[key] = (form[0], done[:done.rindex(b"<v>") + 3])
         return _Sheet(ws.title, part, finished, deflated(finished), cells, addresses, elements,
-                      spans)
+                      spans, formulas)
 
     def stamp(self, recording: RecordingWorkbook, cached: CachedValues | None) -> bytes | None:
         """The bytes of the workbook ``recording`` describes with the cached values
@@ -216,6 +225,11 @@ class ExerciseStamp:
                 now_cached = values.get(sheet.addresses[key])
                 same = same_value(cell.value, before)
                 if same and same_value(now_cached, before_cached):
+                    continue
+                formula = sheet.formulas.get(key) if same else None
+                form = None if formula is None or now_cached is None else cached_form(now_cached)
+                if form is not None and form[0] == formula[0]:  # only the cached text changes
+                    edits.append((sheet.spans[key], formula[1] + form[1].encode() + _VALUE_END))
                     continue
                 element = sheet.raw[key]
                 if not same:
