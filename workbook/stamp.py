@@ -223,8 +223,9 @@ class ExerciseStamp:
                 if cell.signature() != signature:
                     return None
                 now_cached = values.get(sheet.addresses[key])
-                same = same_value(cell.value, before)
-                if same and same_value(now_cached, before_cached):
+                value = cell.value
+                same = value is before or same_value(value, before)
+                if same and (now_cached is before_cached or same_value(now_cached, before_cached)):
                     continue
                 formula = sheet.formulas.get(key) if same else None
                 form = None if formula is None or now_cached is None else cached_form(now_cached)
@@ -233,7 +234,7 @@ class ExerciseStamp:
                     continue
                 element = sheet.raw[key]
                 if not same:
-                    element = _splice(element, cell.data_type, cell.value)
+                    element = _splice(element, cell.data_type, value)
                     if element is None:
                         return None
                 element = _finished_cell(element, now_cached)

@@ -112,3 +112,21 @@ def test_class_run_writes_the_direct_bytes(tmp_path, monkeypatch):
         assert listed["fingerprint"] != ""
         with zipfile.ZipFile(member.path) as archive:
             assert archive.testzip() is None
+
+
+@pytest.mark.parametrize("mode", ["exercise", "solution"])
+def test_recorded_charts_are_the_parts_openpyxl_writes(template, mode):
+    """A recording writes its charts' points as text and each chart's structure once per
+    process (the axis bounds, which differ from student to student, written into it): the
+    parts are still openpyxl's own, for students whose bounds repeat and whose do not."""
+    for sid in map(str, range(300, 312)):
+        variant = draw_variant(template, 5, sid)
+        built = build_workbook(variant.scenario, mode=mode, lang="cs" if sid[-1] in "13" else "en")
+        raw: dict[str, bytes] = {}
+        workbook_bytes(built.workbook, cached=built.cached, raw=raw)
+        recorded = build_workbook(variant.scenario, mode=mode, record=True,
+                                  lang="cs" if sid[-1] in "13" else "en")
+        charts = [xml for ws in recorded.workbook.worksheets for xml in ws.charts]
+        direct = [raw[f"xl/charts/chart{k}.xml"] for k in range(1, len(charts) + 1)]
+        assert len(direct) == len(charts) and f"xl/charts/chart{len(charts) + 1}.xml" not in raw
+        assert charts == direct, f"student {sid} ({mode}): recorded chart parts differ"

@@ -16,6 +16,7 @@ from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import NumData, NumVal
 from openpyxl.chart.shapes import GraphicalProperties
 from openpyxl.chart.trendline import Trendline
+from openpyxl.compat import safe_string
 from openpyxl.drawing.line import LineProperties
 
 from ..layout import BuildContext, Sheet, cell_ref
@@ -77,39 +78,66 @@ def _residual_axis(dk) -> tuple[float, float]:
 _TRACES: list[list] = []
 """The `_points` calls of the charts `_made_once` is making (innermost last)."""
 
-_MADE: dict[tuple, tuple[bytes, list]] = {}
-"""A chart's inputs → its XML with empty point caches and where its points come from."""
+_MADE: dict[tuple, tuple[bytes, list, tuple]] = {}
+"""A chart's inputs → its XML with empty point caches, where its points come from (sheet,
+column, rows, and whether the chart caches them) and the stand-ins of its numbers."""
 _MADE_KEPT = 512
 
+_STAND_INS = tuple(float(f"{k}e299") for k in range(1, 10))
+"""Numbers no chart holds, for the skeleton of a chart whose axis bounds differ from
+student to student; openpyxl writes them ``"1e+299"``, ``"2e+299"``, …"""
 
-def _made_once(ctx: BuildContext, key: tuple, make: Callable[[], ScatterChart]):
-    """``make()``, a chart; in a recording, the chart's part as a `RecordedChart`, whose
-    XML without points is written once per ``key`` in this process and whose points are
-    read from this workbook's cells.  ``key`` names every input of ``make`` but the values
-    of the cells its series cache (texts, sheet titles, rows, columns, axis bounds)."""
+
+def _number(value: float) -> bytes:
+    """A chart attribute's number as openpyxl writes it (``val="5"``)."""
+    return b'val="' + safe_string(float(value)).encode() + b'"'
+
+
+def _with_numbers(skeleton: bytes, stand_ins: tuple, numbers: tuple) -> bytes:
+    for stand_in, number in zip(stand_ins, numbers, strict=True):
+        skeleton = skeleton.replace(_number(stand_in), _number(number))
+    return skeleton
+
+
+def _made_once(ctx: BuildContext, key: tuple, make: Callable[..., ScatterChart],
+               numbers: tuple = ()):
+    """``make(*numbers)``, a chart; in a recording, the chart's part as a `RecordedChart`,
+    whose XML without points is written once per ``key`` in this process and whose points
+    are read from this workbook's cells.  ``key`` names every input of ``make`` but the
+    values of the cells its series cache and ``numbers`` (axis bounds, each written once
+    as a ``val`` attribute): texts, sheet titles, rows, columns.  The skeleton is made
+    with stand-ins for ``numbers``, whose text is then replaced by theirs."""
     book = ctx.workbook
     if not isinstance(book, RecordingWorkbook):
-        return make()
+        return make(*numbers)
     made = _MADE.get(key)
     if made is not None:
-        skeleton, sources = made
+        skeleton, sources, stand_ins = made
         caches = [_points(ctx, book[title], col, first, last)
-                  for title, col, first, last in sources]
-        if all(isinstance(cache, PendingPoints) for cache in caches):
-            return RecordedChart(skeleton, caches)
+                  for title, col, first, last, _ in sources]
+        if all(isinstance(cache, PendingPoints) if pending else cache is None
+               for cache, (*_, pending) in zip(caches, sources, strict=True)):
+            return RecordedChart(_with_numbers(skeleton, stand_ins, numbers),
+                                 [cache for cache in caches if cache is not None])
+        return make(*numbers)
+    stand_ins = _STAND_INS[:len(numbers)]
     _TRACES.append([])
     try:
-        chart = make()
+        chart = make(*stand_ins)
     finally:
         trace = _TRACES.pop()
-    caches = [cache for _, cache in trace]
-    recorded = None if None in caches else chart_skeleton(chart, caches)
-    if recorded is None:
-        return chart
+    # Where a cell had no value (an exercise's empty answer) the chart has no cache.
+    caches = [cache for _, cache in trace if cache is not None]
+    recorded = None if not all(isinstance(cache, PendingPoints) for cache in caches) \
+        else chart_skeleton(chart, caches)
+    if recorded is None or any(recorded.skeleton.count(_number(stand_in)) != 1
+                               for stand_in in stand_ins):
+        return make(*numbers)
     if len(_MADE) >= _MADE_KEPT:
         _MADE.clear()
-    _MADE[key] = (recorded.skeleton, [source for source, _ in trace])
-    return recorded
+    _MADE[key] = (recorded.skeleton, [(*source, cache is not None) for source, cache in trace],
+                  stand_ins)
+    return RecordedChart(_with_numbers(recorded.skeleton, stand_ins, numbers), caches)
 
 
 def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData | None:
@@ -117,6 +145,19 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
     the cached value of each formula (`BuildContext.cached`) or the plain number written
     there; None when a cell has neither (an exercise's empty answers).  A recording gets
     them as `PendingPoints`, written as text with the chart."""
+    points = _values(ctx, ws, col, first, last)
+    if points is not None:
+        if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, points)):
+            points = PendingPoints(points)
+        else:
+            points = NumData(formatCode="General", ptCount=len(points),
+                             pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(points)])
+    if _TRACES:
+        _TRACES[-1].append(((ws.title, col, first, last), points))
+    return points
+
+
+def _values(ctx: BuildContext, ws, col: int, first: int, last: int) -> list[float] | None:
     cached = ctx.cached.get(ws.title, {})
     values = []
     for row in range(first, last + 1):
@@ -124,15 +165,7 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
         if isinstance(value, bool) or not isinstance(value, int | float):
             return None
         values.append(float(value))
-    if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, values)):
-        pending = PendingPoints(values)
-        if _TRACES:
-            _TRACES[-1].append(((ws.title, col, first, last), pending))
-        return pending
-    if _TRACES:
-        _TRACES[-1].append(((ws.title, col, first, last), None))
-    points = [NumVal(idx=index, v=repr(value)) for index, value in enumerate(values)]
-    return NumData(formatCode="General", ptCount=len(points), pt=points)
+    return values
 
 
 def _series(ctx: BuildContext, ws, col: int, first: int, last: int, title: str, colour: str,
@@ -182,35 +215,36 @@ def add_swing_charts(ctx: BuildContext, sh: Sheet, n: int, lay, comp, row: int) 
     bounds = _deviation_axis(comp.table.delta)
     trendline = _trendline(ctx, n, comp.order_used)
 
-    def deviation() -> ScatterChart:
+    def deviation(low: float, high: float) -> ScatterChart:
         chart = _chart(ctx.t("chart.delta", n=n), ctx.t("chart.psi"), ctx.t("chart.delta_axis"),
                        18.5, CHART_HEIGHT)
         series = _series(ctx, ws, lay.col["delta"], lay.first, lay.last,
                          ctx.t("chart.delta_series"), _COLOURS[0], line=False)
         series.trendline = trendline
         chart.series.append(series)
-        chart.y_axis.scaling.min, chart.y_axis.scaling.max = bounds
+        chart.y_axis.scaling.min, chart.y_axis.scaling.max = low, high
         return chart
 
     ws.add_chart(_made_once(ctx, ("deviation", ctx.lang, ws.title, n, lay.col["delta"], lay.first,
-                                  lay.last, trendline.name, trendline.order, bounds), deviation),
+                                  lay.last, trendline.name, trendline.order), deviation, bounds),
                  f"A{row}")
 
     # in an exercise the bounds would tell the size of the answers
     residual_bounds = None if ctx.exercise else _residual_axis(comp.table.dk)
 
-    def residual() -> ScatterChart:
+    def residual(*bounds: float) -> ScatterChart:
         chart = _chart(ctx.t("chart.residual", n=n), ctx.t("chart.psi"),
                        ctx.t("chart.residual_axis"), 16.5, CHART_HEIGHT)
         chart.y_axis.number_format = "0.00"
-        if residual_bounds is not None:
-            chart.y_axis.scaling.min, chart.y_axis.scaling.max = residual_bounds
+        if bounds:
+            chart.y_axis.scaling.min, chart.y_axis.scaling.max = bounds
         chart.series.append(_series(ctx, ws, lay.col["dk"], lay.first, lay.last,
                                     ctx.t("chart.residual_series"), _COLOURS[2], line=True))
         return chart
 
     ws.add_chart(_made_once(ctx, ("residual", ctx.lang, ws.title, n, lay.col["dk"], lay.first,
-                                  lay.last, residual_bounds), residual),
+                                  lay.last, residual_bounds is None), residual,
+                            residual_bounds or ()),
                  f"J{row}")
     return row + CHART_ROWS
 
