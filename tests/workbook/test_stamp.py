@@ -130,3 +130,29 @@ def test_recorded_charts_are_the_parts_openpyxl_writes(template, mode):
         direct = [raw[f"xl/charts/chart{k}.xml"] for k in range(1, len(charts) + 1)]
         assert len(direct) == len(charts) and f"xl/charts/chart{len(charts) + 1}.xml" not in raw
         assert charts == direct, f"student {sid} ({mode}): recorded chart parts differ"
+
+
+def test_pending_points_are_written_as_openpyxl_writes_points():
+    """`PendingPoints` writes a cache's points as text; openpyxl's own serialisation of the
+    same points (NumVal objects) is the reference, for values whose text is tricky."""
+    from openpyxl.chart import Reference, ScatterChart, Series
+    from openpyxl.chart.data_source import NumData, NumVal
+    from openpyxl.workbook import Workbook
+    from openpyxl.xml.functions import tostring
+
+    from workbook.recording import PendingPoints, _chart_xml
+
+    values = [0.0, -0.0, 1e-7, -2.5e-300, 1e16, 123456789.123456789, 1 / 3, 360.0, -45.0]
+    ws = Workbook().active
+
+    def chart(cache):
+        made = ScatterChart()
+        series = Series(Reference(ws, min_col=2, min_row=1, max_row=len(values)),
+                        Reference(ws, min_col=1, min_row=1, max_row=len(values)), title="s")
+        series.xVal.numRef.numCache, series.yVal.numRef.numCache = cache(), cache()
+        made.series.append(series)
+        return made
+
+    direct = tostring(chart(lambda: NumData(formatCode="General", ptCount=len(values), pt=[
+        NumVal(idx=i, v=repr(v)) for i, v in enumerate(values)]))._write())
+    assert _chart_xml(chart(lambda: PendingPoints(values))) == direct
