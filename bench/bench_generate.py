@@ -1,6 +1,7 @@
 """Benchmark class generation: stamped exercises against bare openpyxl, 300 and 3 000 students.
 
     .venv/bin/python bench/bench_generate.py [--students 300] [--large 3000] [--workers N]
+                                             [--cpu-students 60]
 
 Printed, in one run:
 
@@ -12,7 +13,9 @@ Printed, in one run:
    reference the target is stated against (generation ≤ 0.3 × bare openpyxl);
 3. the CPU time per student of the direct path (build into openpyxl, serialise) and of
    the stamped path (build into a recording, splice), in this process, which a loaded
-   machine disturbs less than wall time;
+   machine disturbs less than wall time; and that of ``make_class`` itself for a class
+   of ``--cpu-students`` in this process (one worker: the answer key, the manifest and
+   the first exercise included);
 4. with ``--large``, the same class of M students, and the ratio of its time to the
    small class's against the target M/N (± 10 %).
 """
@@ -57,6 +60,14 @@ def _class(tmp: Path, n: int, workers: int | None) -> float:
     return time.perf_counter() - start
 
 
+def _class_cpu_per_student(tmp: Path, n: int) -> float:
+    """CPU seconds per student of ``make_class`` on one process."""
+    roster = write_roster(tmp / f"roster-cpu-{n}.csv", n)
+    start = time.process_time()
+    make_class(roster, TEMPLATE, tmp / f"class-cpu-{n}", seed=1, quiet=True, workers=1)
+    return (time.process_time() - start) / n
+
+
 def _cpu_per_student(n: int = 20) -> tuple[float, float]:
     """CPU seconds per student: direct build + save, and record + stamp."""
     template = load_class_template(TEMPLATE)
@@ -89,6 +100,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--students", type=int, default=300)
     parser.add_argument("--large", type=int, default=0, help="also a class of this many")
     parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--cpu-students", type=int, default=60,
+                        help="the class make_class is timed for on one process")
     args = parser.parse_args(argv)
     n = args.students
     with tempfile.TemporaryDirectory(prefix="bench-generate-") as scratch:
@@ -100,6 +113,7 @@ def main(argv: list[str] | None = None) -> int:
         first = sorted((tmp / f"class-{n}").glob("1000-*.xlsx"))[0]
         t_bare = bare_write(first, bare_dir, n)
         direct, stamped = _cpu_per_student()
+        in_class = _class_cpu_per_student(tmp, args.cpu_students)
         t_large = _class(tmp, args.large, args.workers) if args.large else None
         peak_large = _peak_mb() if args.large else None
     ratio = t_class / t_bare
@@ -108,7 +122,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  bare openpyxl, same cells    {t_bare:6.2f} s   (one process; ratio {ratio:.2f}, "
           f"target ≤ {TARGET_RATIO}: {'OK' if ratio <= TARGET_RATIO else 'OVER'})")
     print(f"  CPU per student: direct {1e3 * direct:.1f} ms, stamped {1e3 * stamped:.1f} ms "
-          f"({direct / stamped:.1f}× less)")
+          f"({direct / stamped:.1f}× less); make_class on one process "
+          f"{1e3 * in_class:.1f} ms ({args.cpu_students} students)")
     if t_large is not None:
         scale = t_large / t_class
         target = args.large / n

@@ -24,6 +24,7 @@ import io
 import re
 import zipfile
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from openpyxl.compat import safe_string
 from openpyxl.utils.cell import get_column_letter
@@ -32,7 +33,6 @@ from openpyxl.xml.functions import tostring
 from .cached import CachedValues, cached_cell, cached_form
 from .recording import RecordingWorkbook, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
-    Deflated,
     _FixedTimeZip,
     clean_properties,
     deflated,
@@ -78,27 +78,35 @@ def _splice(element: bytes, data_type: str, value: object) -> bytes | None:
     return None
 
 
+class _Cell(NamedTuple):
+    """One cell of the first exercise, as the builders wrote it and as its part holds it."""
+
+    value: object
+    cached: object
+    """Its formula's cached value, or None."""
+    address: str
+    raw: bytes
+    """Its ``<c>`` element as openpyxl wrote it."""
+    span: tuple[int, int]
+    """The byte span of its element in the finished part."""
+    formula: tuple[str, bytes] | None
+    """For a formula cell with a cached value: (the value's type attribute, its finished
+    element up to the value's text): another value of that type is written by appending
+    its text and ``</v></c>`` (`workbook.cached`)."""
+
+
 @dataclass
 class _Sheet:
     """One sheet of the first exercise: its title, its part as the archive holds it, and
-    its cells."""
+    its cells, in the order the builders made them."""
 
     title: str
     part: str
     finished: bytes
     """The part as the archive holds it (`finished_part`, the cached values in it)."""
-    deflated: Deflated
-    cells: dict[tuple[int, int], tuple[object, str, tuple, object]]
-    """(row, column) → (value, data type, signature, cached value) as the builders wrote it."""
-    addresses: dict[tuple[int, int], str]
-    raw: dict[tuple[int, int], bytes]
-    """(row, column) → that cell's ``<c>`` element as openpyxl wrote it."""
-    spans: dict[tuple[int, int], tuple[int, int]]
-    """(row, column) → the byte span of that cell's ``<c>`` element in ``finished``."""
-    formulas: dict[tuple[int, int], tuple[str, bytes]]
-    """(row, column) of a formula cell with a cached value → (the value's type attribute,
-    its finished element up to the value's text): another value of that type is written
-    by appending its text and ``</v></c>`` (`workbook.cached`)."""
+    keys: list[tuple[int, int]]
+    signatures: list[tuple]
+    cells: list[_Cell]
 
 
 def _address(key: tuple[int, int]) -> str:
@@ -152,7 +160,7 @@ class ExerciseStamp:
         # part that is the same bytes goes in as it is.
         values = sheet_values(recording.worksheets, cached)
         finished = {name: finished_part(name, xml, values) for name, xml in raw.items()}
-        self._deflated = {name: (xml, deflated(xml)) for name, xml in finished.items()}
+        self._deflated = {name: deflated(xml) for name, xml in finished.items()}
         self._log = list(recording.log)
         self._sheets: list[_Sheet] = []
         for number, ws in enumerate(recording.worksheets, start=1):
@@ -177,33 +185,31 @@ class ExerciseStamp:
     def _sheet(self, ws, part: str, raw: bytes, finished: bytes, cached) -> _Sheet | None:
         """The sheet ``ws`` of the first exercise; None (and refused) unless splicing its
         own values back into its cells gives its own bytes."""
-        addresses = {key: _address(key) for key in ws.cells}
+        addresses = [_address(key) for key in ws.cells]
         in_raw, in_finished = _elements(raw), _elements(finished)
-        if set(addresses.values()) != in_raw.keys() or in_raw.keys() != in_finished.keys():
+        if set(addresses) != in_raw.keys() or in_raw.keys() != in_finished.keys():
             self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
             return None
-        cells, elements, spans, formulas = {}, {}, {}, {}
-        for key, cell in ws.cells.items():
-            address = addresses[key]
+        cells = []
+        for address, cell in zip(addresses, ws.cells.values(), strict=True):
             start, end = in_raw[address]
             element = raw[start:end]
-            spans[key] = span = in_finished[address]
-            value, data_type = cell.value, cell.data_type
+            span = in_finished[address]
+            done = finished[span[0]:span[1]]
+            value, data_type, own_cached = cell.value, cell.data_type, cached.get(address)
             if value is not None and data_type in ("n", "s") \
                     and _splice(element, data_type, value) != element:
                 self._refuse(f"{ws.title}!{address} is not reproduced by splicing")
                 return None
-            if _finished_cell(element, cached.get(address)) != finished[span[0]:span[1]]:
+            if _finished_cell(element, own_cached) != done:
                 self._refuse(f"{ws.title}!{address} is not reproduced with its cached value")
                 return None
-            cells[key] = (value, data_type, cell.signature(), cached.get(address))
-            elements[key] = element
-            form = cached_form(cached[address]) if cached.get(address) is not None else None
-            done = finished[span[0]:span[1]]
-            if form is not None and done != element and done.endswith(_VALUE_END):
-                formulas[key] = (form[0], done[:done.rindex(b"<v>") + 3])
-        return _Sheet(ws.title, part, finished, deflated(finished), cells, addresses, elements,
-                      spans, formulas)
+            form = cached_form(own_cached) if own_cached is not None else None
+            formula = (form[0], done[:done.rindex(b"<v>") + 3]) \
+                if form is not None and done != element and done.endswith(_VALUE_END) else None
+            cells.append(_Cell(value, own_cached, address, element, span, formula))
+        return _Sheet(ws.title, part, finished, list(ws.cells),
+                      [cell.signature() for cell in ws.cells.values()], cells)
 
     def stamp(self, recording: RecordingWorkbook, cached: CachedValues | None) -> bytes | None:
         """The bytes of the workbook ``recording`` describes with the cached values
@@ -214,33 +220,29 @@ class ExerciseStamp:
             return None
         parts: dict[str, bytes] = {}
         for ws, sheet in zip(recording.worksheets, self._sheets, strict=True):
-            if ws.title != sheet.title or ws.cells.keys() != sheet.cells.keys():
+            records = list(ws.cells.values())
+            if ws.title != sheet.title or list(ws.cells) != sheet.keys \
+                    or [record.signature() for record in records] != sheet.signatures:
                 return None
-            values = (cached or {}).get(ws.title, {})
+            values = (cached or {}).get(ws.title) or {}
             edits = []
-            for key, cell in ws.cells.items():
-                before, _, signature, before_cached = sheet.cells[key]
-                if cell.signature() != signature:
-                    return None
-                now_cached = values.get(sheet.addresses[key])
-                value = cell.value
+            for record, (before, before_cached, address, raw, span, formula) in zip(
+                    records, sheet.cells, strict=True):
+                now_cached = values.get(address)
+                value = record.value
                 same = value is before or same_value(value, before)
                 if same and (now_cached is before_cached or same_value(now_cached, before_cached)):
                     continue
-                formula = sheet.formulas.get(key) if same else None
-                form = None if formula is None or now_cached is None else cached_form(now_cached)
+                form = None if formula is None or now_cached is None or not same \
+                    else cached_form(now_cached)
                 if form is not None and form[0] == formula[0]:  # only the cached text changes
-                    edits.append((sheet.spans[key], formula[1] + form[1].encode() + _VALUE_END))
+                    edits.append((span, formula[1] + form[1].encode() + _VALUE_END))
                     continue
-                element = sheet.raw[key]
-                if not same:
-                    element = _splice(element, cell.data_type, value)
-                    if element is None:
-                        return None
-                element = _finished_cell(element, now_cached)
+                element = raw if same else _splice(raw, record.data_type, value)
+                element = None if element is None else _finished_cell(element, now_cached)
                 if element is None:
                     return None
-                edits.append((sheet.spans[key], element))
+                edits.append((span, element))
             if edits:
                 parts[sheet.part] = _apply(sheet.finished, edits)
         documents = _document_parts(recording)
@@ -255,7 +257,7 @@ class ExerciseStamp:
                 if name in parts:
                     archive.add_finished(name, parts[name])
                 else:
-                    archive.add_deflated(name, self._deflated[name][1])
+                    archive.add_deflated(name, self._deflated[name])
         return out.getvalue()
 
 
