@@ -229,7 +229,6 @@ class RecordingWorksheet(_Probe):
         self.charts.append(xml)
 
 
-
 class PendingPoints(NumData):
     """A chart series' point cache in a recording: an empty ``numCache`` whose points
     `RecordingWorksheet.add_chart` writes as text into the chart's XML, as openpyxl would
@@ -249,19 +248,19 @@ class PendingPoints(NumData):
 
 
 _END_OF_CACHE = re.compile(rb"</(?:[A-Za-z0-9_]+:)?numCache>")
+_CACHED_DATA = ("cat", "val", "xVal", "yVal", "bubbleSize")
+"""A series' data that can hold a point cache, in the order openpyxl writes them."""
 
 
-def _pending(chart) -> list[PendingPoints]:
-    """The chart's pending point caches, in the order its XML holds them."""
-    pending = []
+def _caches(chart) -> list[NumData]:
+    """The point caches of the chart's series, in the order its XML holds them."""
+    caches = []
     for series in chart.series:
-        for axis in (series.cat, series.val, series.xVal, series.yVal):
-            cache = getattr(getattr(axis, "numRef", None), "numCache", None)
+        for data in _CACHED_DATA:
+            cache = getattr(getattr(getattr(series, data, None), "numRef", None), "numCache", None)
             if cache is not None:
-                if not isinstance(cache, PendingPoints):
-                    return []  # a real cache among them: the order argument no longer holds
-                pending.append(cache)
-    return pending
+                caches.append(cache)
+    return caches
 
 
 def _with_points(xml: bytes, pending: list[PendingPoints]) -> bytes | None:
@@ -280,17 +279,16 @@ def _with_points(xml: bytes, pending: list[PendingPoints]) -> bytes | None:
 
 def _chart_xml(chart) -> bytes:
     """The chart's part as openpyxl's ExcelWriter writes it, its pending caches' points
-    written as text."""
-    xml = tostring(chart._write())  # noqa: SLF001
-    pending = _pending(chart)
-    if not pending:
-        return xml
-    filled = _with_points(xml, pending)
-    if filled is not None:
-        return filled
-    for series in chart.series:  # not the caches we wrote: write every point the slow way
-        for axis in (series.cat, series.val, series.xVal, series.yVal):
-            ref = getattr(axis, "numRef", None)
+    written as text (as openpyxl's own objects when the chart holds other caches too)."""
+    caches = _caches(chart)
+    pending = [cache for cache in caches if isinstance(cache, PendingPoints)]
+    if pending and len(pending) == len(caches):
+        filled = _with_points(tostring(chart._write()), pending)  # noqa: SLF001
+        if filled is not None:
+            return filled
+    for series in chart.series:
+        for data in _CACHED_DATA:
+            ref = getattr(getattr(series, data, None), "numRef", None)
             if isinstance(getattr(ref, "numCache", None), PendingPoints):
                 ref.numCache = _real_points(ref.numCache)
     return tostring(chart._write())  # noqa: SLF001
@@ -312,11 +310,13 @@ class RecordedChart:
 def chart_skeleton(chart, caches: list[PendingPoints]) -> RecordedChart | None:
     """``chart`` as a `RecordedChart` whose caches are ``caches`` (every cache of the chart,
     in the order of its series), or None when they are not."""
-    pending = _pending(chart)
-    if not caches or len(pending) != len(caches) \
-            or any(a is not b for a, b in zip(pending, caches, strict=True)):
+    own = _caches(chart)
+    if not caches or len(own) != len(caches) \
+            or any(a is not b for a, b in zip(own, caches, strict=True)) \
+            or not all(isinstance(cache, PendingPoints) for cache in caches):
         return None
-    return RecordedChart(tostring(chart._write()), caches)  # noqa: SLF001
+    recorded = RecordedChart(tostring(chart._write()), caches)  # noqa: SLF001
+    return recorded if recorded.xml() is not None else None
 
 
 def _real_points(pending: PendingPoints) -> NumData:

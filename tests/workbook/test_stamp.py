@@ -145,14 +145,19 @@ def test_pending_points_are_written_as_openpyxl_writes_points():
     values = [0.0, -0.0, 1e-7, -2.5e-300, 1e16, 123456789.123456789, 1 / 3, 360.0, -45.0]
     ws = Workbook().active
 
-    def chart(cache):
+    def chart(x_cache, y_cache):
         made = ScatterChart()
         series = Series(Reference(ws, min_col=2, min_row=1, max_row=len(values)),
                         Reference(ws, min_col=1, min_row=1, max_row=len(values)), title="s")
-        series.xVal.numRef.numCache, series.yVal.numRef.numCache = cache(), cache()
+        series.xVal.numRef.numCache, series.yVal.numRef.numCache = x_cache(), y_cache()
         made.series.append(series)
         return made
 
-    direct = tostring(chart(lambda: NumData(formatCode="General", ptCount=len(values), pt=[
-        NumVal(idx=i, v=repr(v)) for i, v in enumerate(values)]))._write())
-    assert _chart_xml(chart(lambda: PendingPoints(values))) == direct
+    def real():
+        return NumData(formatCode="General", ptCount=len(values),
+                       pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(values)])
+
+    direct = tostring(chart(real, real)._write())
+    assert _chart_xml(chart(lambda: PendingPoints(values), lambda: PendingPoints(values))) == direct
+    # A chart that also holds an openpyxl cache gets every point as openpyxl's objects.
+    assert _chart_xml(chart(lambda: PendingPoints(values), real)) == direct
