@@ -2,7 +2,9 @@
 
 `build_workbook(..., record=True)` runs the very same builders against a
 `RecordingWorkbook`: cells become `CellRecord` objects (value, type, style), charts are
-kept as the XML of their parts, the document properties are real openpyxl objects, and
+kept as the XML of their parts (their series' points as `PendingPoints`, written as
+text; a chart `workbook.sheets.charts` has already made from a skeleton arrives as a
+`RecordedChart`), the document properties are real openpyxl objects, and
 every other call or assignment on the workbook or a sheet (row heights, merges, defined
 names, print setup, …) goes to a log of ``(path, fingerprint)`` pairs.  Nothing else is
 serialised, which is what makes it cheap.

@@ -5,12 +5,15 @@ names; only cell values and the identity differ.  `ExerciseStamp` takes one exer
 as openpyxl wrote it (its bytes) together with the recording of the same build
 (`workbook.recording`).  For another student, the builders run once more against a
 recording workbook (no openpyxl cells, no serialisation), and `ExerciseStamp.stamp`
-splices that student's values into the first exercise's sheet XML as openpyxl wrote it,
-writes the charts and the document properties with openpyxl's own code, makes every
-part what the archive holds with `workbook.reproducible.finished_part` (the student's
-cached values in the formula cells, the chart repairs) and zips the parts as
-`workbook.reproducible` does: the same bytes the direct path would write
-(``tests/workbook/test_stamp.py`` compares them for several students).
+splices each cell whose value or cached value differs from the first exercise's into
+the first exercise's sheet parts as the archive holds them: the cell's element as
+openpyxl wrote it, with the student's value, made what
+`workbook.reproducible.finished_part` makes it (`workbook.cached.cached_cell`; a cached
+value of the same type only changes its text).  The charts come from the recording
+(`workbook.recording`), the document properties are written with openpyxl's own code and
+finished the same way, and the parts are zipped as `workbook.reproducible` does, a part
+no student changes with the first exercise's compressed bytes: the same bytes the direct
+path would write (``tests/workbook/test_stamp.py`` compares them for several students).
 
 A student whose workbook would differ in anything but cell values (another layout, a
 cell in another style, a value of another type) gets ``None`` and is built the direct

@@ -132,7 +132,7 @@ def _made_once(ctx: BuildContext, key: tuple, make: Callable[..., ScatterChart],
         else chart_skeleton(chart, caches)
     if recorded is None or any(recorded.skeleton.count(_number(stand_in)) != 1
                                for stand_in in stand_ins):
-        return make(*numbers)
+        return make(*numbers) if stand_ins else chart
     if len(_MADE) >= _MADE_KEPT:
         _MADE.clear()
     _MADE[key] = (recorded.skeleton, [(*source, cache is not None) for source, cache in trace],
