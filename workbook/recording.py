@@ -2,7 +2,9 @@
 
 `build_workbook(..., record=True)` runs the very same builders against a
 `RecordingWorkbook`: cells become `CellRecord` objects (value, type, style), charts are
-kept as the XML of their parts, the document properties are real openpyxl objects, and
+kept as the XML of their parts (their series' points as `PendingPoints`, written as
+text; a chart `workbook.sheets.charts` has already made from a skeleton arrives as a
+`RecordedChart`), the document properties are real openpyxl objects, and
 every other call or assignment on the workbook or a sheet (row heights, merges, defined
 names, print setup, …) goes to a log of ``(path, fingerprint)`` pairs.  Nothing else is
 serialised, which is what makes it cheap.
@@ -17,8 +19,13 @@ by its type.
 
 from __future__ import annotations
 
+import math
+import re
 from collections.abc import Iterator
+from functools import lru_cache
 
+from openpyxl.chart.data_source import NumData
+from openpyxl.compat import safe_string
 from openpyxl.compat.numbers import NUMERIC_TYPES
 from openpyxl.packaging.core import DocumentProperties
 from openpyxl.packaging.custom import CustomPropertyList
@@ -26,9 +33,11 @@ from openpyxl.utils.cell import coordinate_to_tuple
 from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.xml.functions import tostring
 
-__all__ = ["CellRecord", "RecordingWorkbook", "RecordingWorksheet", "fingerprint", "same_value"]
+__all__ = ["CellRecord", "PendingPoints", "RecordedChart", "RecordingWorkbook", "RecordingWorksheet",
+           "chart_skeleton", "fingerprint", "same_value"]
 
 _PLAIN = (bool, str, type(None), *NUMERIC_TYPES)
+_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
 
 
 def fingerprint(value: object) -> str:
@@ -49,6 +58,8 @@ def same_value(a: object, b: object) -> bool:
     """Whether two cell values write the same XML."""
     if type(a) is not type(b):
         return False
+    if isinstance(a, float):  # 0.0 == -0.0, but openpyxl writes "0" and "-0"
+        return a == b and (a != 0.0 or math.copysign(1.0, a) == math.copysign(1.0, b))
     if isinstance(a, _PLAIN):
         return a == b
     return fingerprint(a) == fingerprint(b)
@@ -130,7 +141,13 @@ class CellRecord:
     @value.setter
     def value(self, value: object) -> None:
         self._value = value
-        self.data_type = _data_type(value)
+        kind = type(value)  # the common types first, as `_data_type` decides them
+        if kind is float or kind is int or value is None:
+            self.data_type = "n"
+        elif kind is str:
+            self.data_type = "f" if value.startswith("=") and len(value) > 1 else "s"
+        else:
+            self.data_type = _data_type(value)
 
     @property
     def _style(self) -> tuple:
@@ -154,9 +171,12 @@ class CellRecord:
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
-        kind = self.data_type if self._value is not None else ""
-        return (kind, self.style, self.number_format, self.quotePrefix,
-                tuple((k, fingerprint(v)) for k, v in self._extra()))
+        attributes = self.__dict__
+        kind = attributes["data_type"] if attributes["_value"] is not None else ""
+        extra = () if len(attributes) == len(self._KNOWN) else \
+            tuple((k, fingerprint(v)) for k, v in self._extra())
+        return (kind, attributes["style"], attributes["number_format"],
+                attributes["quotePrefix"], extra)
 
 
 class RecordingWorksheet(_Probe):
@@ -190,8 +210,7 @@ class RecordingWorksheet(_Probe):
         return record
 
     def __getitem__(self, ref: str) -> CellRecord:
-        row, column = coordinate_to_tuple(ref)
-        return self.cell(row, column)
+        return self.cell(*_coordinates(ref))
 
     def __setitem__(self, ref: str, value: object) -> None:
         self[ref].value = value
@@ -202,17 +221,111 @@ class RecordingWorksheet(_Probe):
         object.__getattribute__(self, "_log").append((f"{path}.merge", ref))
 
     def add_chart(self, chart, anchor: str) -> None:
-        """Keep the chart as its part's XML, written as openpyxl's ExcelWriter writes it."""
+        """Keep the chart as its part's XML, written as openpyxl's ExcelWriter writes it
+        (``chart`` an openpyxl chart or a `RecordedChart`)."""
         path = object.__getattribute__(self, "_path")
         object.__getattribute__(self, "_log").append((f"{path}.add_chart()", fingerprint(anchor)))
-        self.charts.append(_chart_xml(chart))
+        xml = chart.xml() if isinstance(chart, RecordedChart) else _chart_xml(chart)
+        if xml is None:
+            raise ValueError("a recorded chart's caches are not its skeleton's")
+        self.charts.append(xml)
 
+
+class PendingPoints(NumData):
+    """A chart series' point cache in a recording: an empty ``numCache`` whose points
+    `RecordingWorksheet.add_chart` writes as text into the chart's XML, as openpyxl would
+    write them (``<pt idx="0"><v>1.5</v></pt>``, the value as ``safe_string``), instead
+    of one openpyxl object per point.  Finite values only."""
+
+    # openpyxl's metaclass derives these from the class's own descriptors: a subclass has none.
+    __attrs__ = NumData.__attrs__
+    __nested__ = NumData.__nested__
+    __elements__ = NumData.__elements__
+
+    def __init__(self, values: list[float]) -> None:
+        super().__init__(formatCode="General", ptCount=len(values))
+        self.values = values
+        self.points = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
+                              for i, v in enumerate(values)).encode()
+
+
+_END_OF_CACHE = re.compile(rb"</(?:[A-Za-z0-9_]+:)?numCache>")
+_CACHED_DATA = ("cat", "val", "xVal", "yVal", "bubbleSize")
+"""A series' data that can hold a point cache, in the order openpyxl writes them."""
+
+
+def _caches(chart) -> list[NumData]:
+    """The point caches of the chart's series, in the order its XML holds them."""
+    caches = []
+    for series in chart.series:
+        for data in _CACHED_DATA:
+            cache = getattr(getattr(getattr(series, data, None), "numRef", None), "numCache", None)
+            if cache is not None:
+                caches.append(cache)
+    return caches
+
+
+def _with_points(xml: bytes, pending: list[PendingPoints]) -> bytes | None:
+    """``xml``, a chart part with empty point caches, holding ``pending``'s points; None
+    when its caches are not these."""
+    ends = list(_END_OF_CACHE.finditer(xml))
+    if len(ends) != len(pending):
+        return None
+    pieces, at = [], 0
+    for cache, end in zip(pending, ends, strict=True):
+        pieces += [xml[at:end.start()], cache.points]
+        at = end.start()
+    pieces.append(xml[at:])
+    return b"".join(pieces)
 
 
 def _chart_xml(chart) -> bytes:
-    """The chart's part as openpyxl's ExcelWriter writes it.  Not memoised: a chart carries
-    its series' points as a cache, which differ from student to student."""
+    """The chart's part as openpyxl's ExcelWriter writes it, its pending caches' points
+    written as text (as openpyxl's own objects when the chart holds other caches too)."""
+    caches = _caches(chart)
+    pending = [cache for cache in caches if isinstance(cache, PendingPoints)]
+    if pending and len(pending) == len(caches):
+        filled = _with_points(tostring(chart._write()), pending)  # noqa: SLF001
+        if filled is not None:
+            return filled
+    for series in chart.series:
+        for data in _CACHED_DATA:
+            ref = getattr(getattr(series, data, None), "numRef", None)
+            if isinstance(getattr(ref, "numCache", None), PendingPoints):
+                ref.numCache = _real_points(ref.numCache)
     return tostring(chart._write())  # noqa: SLF001
+
+
+class RecordedChart:
+    """A chart of a recording already as its part: ``skeleton``, the chart's XML with empty
+    point caches (the same for every student whose chart has the same inputs), and the
+    student's ``caches``, in the order of the XML."""
+
+    def __init__(self, skeleton: bytes, caches: list[PendingPoints]) -> None:
+        self.skeleton = skeleton
+        self.caches = caches
+
+    def xml(self) -> bytes | None:
+        return _with_points(self.skeleton, self.caches)
+
+
+def chart_skeleton(chart, caches: list[PendingPoints]) -> RecordedChart | None:
+    """``chart`` as a `RecordedChart` whose caches are ``caches`` (every cache of the chart,
+    in the order of its series), or None when they are not."""
+    own = _caches(chart)
+    if not caches or len(own) != len(caches) \
+            or any(a is not b for a, b in zip(own, caches, strict=True)) \
+            or not all(isinstance(cache, PendingPoints) for cache in caches):
+        return None
+    recorded = RecordedChart(tostring(chart._write()), caches)  # noqa: SLF001
+    return recorded if recorded.xml() is not None else None
+
+
+def _real_points(pending: PendingPoints) -> NumData:
+    from openpyxl.chart.data_source import NumVal
+
+    return NumData(formatCode="General", ptCount=len(pending.values),
+                   pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(pending.values)])
 
 
 class RecordingWorkbook(_Probe):

@@ -5,12 +5,15 @@ names; only cell values and the identity differ.  `ExerciseStamp` takes one exer
 as openpyxl wrote it (its bytes) together with the recording of the same build
 (`workbook.recording`).  For another student, the builders run once more against a
 recording workbook (no openpyxl cells, no serialisation), and `ExerciseStamp.stamp`
-splices that student's values into the first exercise's sheet XML as openpyxl wrote it,
-writes the charts and the document properties with openpyxl's own code, makes every
-part what the archive holds with `workbook.reproducible.finished_part` (the student's
-cached values in the formula cells, the chart repairs) and zips the parts as
-`workbook.reproducible` does: the same bytes the direct path would write
-(``tests/workbook/test_stamp.py`` compares them for several students).
+splices each cell whose value or cached value differs from the first exercise's into
+the first exercise's sheet parts as the archive holds them: the cell's element as
+openpyxl wrote it, with the student's value, made what
+`workbook.reproducible.finished_part` makes it (`workbook.cached.cached_cell`; a cached
+value of the same type only changes its text).  The charts come from the recording
+(`workbook.recording`), the document properties are written with openpyxl's own code and
+finished the same way, and the parts are zipped as `workbook.reproducible` does, a part
+no student changes with the first exercise's compressed bytes: the same bytes the direct
+path would write (``tests/workbook/test_stamp.py`` compares them for several students).
 
 A student whose workbook would differ in anything but cell values (another layout, a
 cell in another style, a value of another type) gets ``None`` and is built the direct
@@ -24,16 +27,18 @@ import io
 import re
 import zipfile
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from openpyxl.compat import safe_string
 from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
-from .cached import CachedValues
+from .cached import CachedValues, cached_cell, cached_form
 from .recording import RecordingWorkbook, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
     _FixedTimeZip,
     clean_properties,
+    deflated,
     finished_part,
     sheet_values,
     stamp_properties,
@@ -45,6 +50,7 @@ __all__ = ["ExerciseStamp"]
 _CELL = re.compile(rb'<c r="([A-Z]+[0-9]+)"[^>]*?(?:/>|>(.*?)</c>)', re.DOTALL)
 _NUMBER = re.compile(rb"<v>([^<]*)</v>")
 _TEXT = re.compile(rb"<t(?: [^>]*)?>(.*?)</t>|<t(?: [^>]*)?/>", re.DOTALL)
+_VALUE_END = b"</v></c>"
 _CUSTOM = "docProps/custom.xml"
 _CORE = "docProps/core.xml"
 
@@ -75,25 +81,51 @@ def _splice(element: bytes, data_type: str, value: object) -> bytes | None:
     return None
 
 
+class _Cell(NamedTuple):
+    """One cell of the first exercise, as the builders wrote it and as its part holds it."""
+
+    value: object
+    cached: object
+    """Its formula's cached value, or None."""
+    address: str
+    raw: bytes
+    """Its ``<c>`` element as openpyxl wrote it."""
+    span: tuple[int, int]
+    """The byte span of its element in the finished part."""
+    formula: tuple[str, bytes] | None
+    """For a formula cell with a cached value: (the value's type attribute, its finished
+    element up to the value's text): another value of that type is written by appending
+    its text and ``</v></c>`` (`workbook.cached`)."""
+
+
 @dataclass
 class _Sheet:
-    """One sheet of the first exercise: its title, part, XML and cells."""
+    """One sheet of the first exercise: its title, its part as the archive holds it, and
+    its cells, in the order the builders made them."""
 
     title: str
     part: str
-    xml: bytes
-    cells: dict[tuple[int, int], tuple[object, str, tuple]]
-    """(row, column) → (value, data type, signature) as the builders wrote it."""
-    spans: dict[tuple[int, int], tuple[int, int]]
-    """(row, column) → the byte span of that cell's ``<c>`` element in ``xml``."""
+    finished: bytes
+    """The part as the archive holds it (`finished_part`, the cached values in it)."""
+    keys: list[tuple[int, int]]
+    signatures: list[tuple]
+    cells: list[_Cell]
 
 
 def _address(key: tuple[int, int]) -> str:
     return f"{get_column_letter(key[1])}{key[0]}"
 
 
-def _cells(ws) -> dict[tuple[int, int], tuple[object, str, tuple]]:
-    return {key: (cell.value, cell.data_type, cell.signature()) for key, cell in ws.cells.items()}
+def _elements(xml: bytes) -> dict[str, tuple[int, int]]:
+    return {m.group(1).decode(): m.span() for m in _CELL.finditer(xml)}
+
+
+def _finished_cell(element: bytes, cached: object) -> bytes | None:
+    """A cell's element as `finished_part` makes it: its cached value filled in."""
+    if cached is None:
+        return element
+    finished = cached_cell(element.decode("utf-8"), cached)
+    return None if finished is None else finished.encode("utf-8")
 
 
 def _document_parts(recording: RecordingWorkbook) -> dict[str, bytes]:
@@ -127,22 +159,23 @@ class ExerciseStamp:
             self._date_time = archive.infolist()[0].date_time
         self._names = list(raw)
         self._parts = raw  # as openpyxl wrote them, before `finished_part`
-        # The parts no student changes, finished once.
-        self._finished = {name: finished_part(name, xml, {}) for name, xml in raw.items()
-                          if not name.startswith(("xl/worksheets/sheet", "xl/charts/chart"))}
+        # Every part as the first exercise's archive holds it, compressed once: a student's
+        # part that is the same bytes goes in as it is.
+        values = sheet_values(recording.worksheets, cached)
+        finished = {name: finished_part(name, xml, values) for name, xml in raw.items()}
+        self._deflated = {name: deflated(xml) for name, xml in finished.items()}
         self._log = list(recording.log)
         self._sheets: list[_Sheet] = []
         for number, ws in enumerate(recording.worksheets, start=1):
             part = f"xl/worksheets/sheet{number}.xml"
-            xml = self._parts.get(part)
-            if xml is None:
+            if part not in raw:
                 self._refuse(f"no part {part} for sheet {ws.title!r}")
                 return
-            by_address = {m.group(1).decode(): m.span() for m in _CELL.finditer(xml)}
-            cells = _cells(ws)
-            spans = {key: by_address[_address(key)] for key in cells if _address(key) in by_address}
-            self._sheets.append(_Sheet(ws.title, part, xml, cells, spans))
-        self._check_own_cells()
+            sheet = self._sheet(ws, part, raw[part], finished[part],
+                                (cached or {}).get(ws.title, {}))
+            if sheet is None:
+                return
+            self._sheets.append(sheet)
         for name, xml in _document_parts(recording).items():
             if self.usable and xml != self._parts.get(name):
                 self._refuse(f"its part {name} is not reproduced")
@@ -152,20 +185,34 @@ class ExerciseStamp:
     def _refuse(self, reason: str) -> None:
         self.usable, self.reason = False, reason
 
-    def _check_own_cells(self) -> None:
-        """Splicing the first exercise's own values back must give its own bytes."""
-        for sheet in self._sheets:
-            for key, (value, data_type, _) in sheet.cells.items():
-                if value is None or data_type not in ("n", "s"):
-                    continue
-                span = sheet.spans.get(key)
-                if span is None:
-                    self._refuse(f"{sheet.title}!{_address(key)} is not in {sheet.part}")
-                    return
-                element = sheet.xml[span[0]:span[1]]
-                if _splice(element, data_type, value) != element:
-                    self._refuse(f"{sheet.title}!{_address(key)} is not reproduced by splicing")
-                    return
+    def _sheet(self, ws, part: str, raw: bytes, finished: bytes, cached) -> _Sheet | None:
+        """The sheet ``ws`` of the first exercise; None (and refused) unless splicing its
+        own values back into its cells gives its own bytes."""
+        addresses = [_address(key) for key in ws.cells]
+        in_raw, in_finished = _elements(raw), _elements(finished)
+        if set(addresses) != in_raw.keys() or in_raw.keys() != in_finished.keys():
+            self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
+            return None
+        cells = []
+        for address, cell in zip(addresses, ws.cells.values(), strict=True):
+            start, end = in_raw[address]
+            element = raw[start:end]
+            span = in_finished[address]
+            done = finished[span[0]:span[1]]
+            value, data_type, own_cached = cell.value, cell.data_type, cached.get(address)
+            if value is not None and data_type in ("n", "s") \
+                    and _splice(element, data_type, value) != element:
+                self._refuse(f"{ws.title}!{address} is not reproduced by splicing")
+                return None
+            if _finished_cell(element, own_cached) != done:
+                self._refuse(f"{ws.title}!{address} is not reproduced with its cached value")
+                return None
+            form = cached_form(own_cached) if own_cached is not None else None
+            formula = (form[0], done[:done.rindex(b"<v>") + 3]) \
+                if form is not None and done != element and done.endswith(_VALUE_END) else None
+            cells.append(_Cell(value, own_cached, address, element, span, formula))
+        return _Sheet(ws.title, part, finished, list(ws.cells),
+                      [cell.signature() for cell in ws.cells.values()], cells)
 
     def stamp(self, recording: RecordingWorkbook, cached: CachedValues | None) -> bytes | None:
         """The bytes of the workbook ``recording`` describes with the cached values
@@ -174,37 +221,46 @@ class ExerciseStamp:
         if not self.usable or recording.log != self._log \
                 or len(recording.worksheets) != len(self._sheets):
             return None
-        parts = dict(self._parts)
+        parts: dict[str, bytes] = {}
         for ws, sheet in zip(recording.worksheets, self._sheets, strict=True):
-            if ws.title != sheet.title or ws.cells.keys() != sheet.cells.keys():
+            records = list(ws.cells.values())
+            if ws.title != sheet.title or list(ws.cells) != sheet.keys \
+                    or [record.signature() for record in records] != sheet.signatures:
                 return None
+            values = (cached or {}).get(ws.title) or {}
             edits = []
-            for key, cell in ws.cells.items():
-                before, _, signature = sheet.cells[key]
-                if cell.signature() != signature:
-                    return None
-                if same_value(cell.value, before):
+            for record, (before, before_cached, address, raw, span, formula) in zip(
+                    records, sheet.cells, strict=True):
+                now_cached = values.get(address)
+                value = record.value
+                same = value is before or same_value(value, before)
+                if same and (now_cached is before_cached or same_value(now_cached, before_cached)):
                     continue
-                span = sheet.spans.get(key)
-                element = None if span is None else _splice(sheet.xml[span[0]:span[1]],
-                                                            cell.data_type, cell.value)
+                form = None if formula is None or now_cached is None or not same \
+                    else cached_form(now_cached)
+                if form is not None and form[0] == formula[0]:  # only the cached text changes
+                    edits.append((span, formula[1] + form[1].encode() + _VALUE_END))
+                    continue
+                element = raw if same else _splice(raw, record.data_type, value)
+                element = None if element is None else _finished_cell(element, now_cached)
                 if element is None:
                     return None
                 edits.append((span, element))
             if edits:
-                parts[sheet.part] = _apply(sheet.xml, edits)
+                parts[sheet.part] = _apply(sheet.finished, edits)
         documents = _document_parts(recording)
         if documents.keys() != self._documents:
             return None
-        parts.update(documents)
-        values = sheet_values(recording.worksheets, cached)
+        for name, xml in documents.items():
+            if xml != self._parts[name]:
+                parts[name] = finished_part(name, xml, {})
         out = io.BytesIO()
         with _FixedTimeZip(out, self._date_time) as archive:
             for name in self._names:
-                finished = self._finished.get(name)
-                if finished is None or name in documents:
-                    finished = finished_part(name, parts[name], values)
-                archive.add_finished(name, finished)
+                if name in parts:
+                    archive.add_finished(name, parts[name])
+                else:
+                    archive.add_deflated(name, self._deflated[name])
         return out.getvalue()
 
 
