@@ -112,3 +112,52 @@ def test_class_run_writes_the_direct_bytes(tmp_path, monkeypatch):
         assert listed["fingerprint"] != ""
         with zipfile.ZipFile(member.path) as archive:
             assert archive.testzip() is None
+
+
+@pytest.mark.parametrize("mode", ["exercise", "solution"])
+def test_recorded_charts_are_the_parts_openpyxl_writes(template, mode):
+    """A recording writes its charts' points as text and each chart's structure once per
+    process (the axis bounds, which differ from student to student, written into it): the
+    parts are still openpyxl's own, for students whose bounds repeat and whose do not."""
+    for sid in map(str, range(300, 312)):
+        variant = draw_variant(template, 5, sid)
+        built = build_workbook(variant.scenario, mode=mode, lang="cs" if sid[-1] in "13" else "en")
+        raw: dict[str, bytes] = {}
+        workbook_bytes(built.workbook, cached=built.cached, raw=raw)
+        recorded = build_workbook(variant.scenario, mode=mode, record=True,
+                                  lang="cs" if sid[-1] in "13" else "en")
+        charts = [xml for ws in recorded.workbook.worksheets for xml in ws.charts]
+        direct = [raw[f"xl/charts/chart{k}.xml"] for k in range(1, len(charts) + 1)]
+        assert len(direct) == len(charts) and f"xl/charts/chart{len(charts) + 1}.xml" not in raw
+        assert charts == direct, f"student {sid} ({mode}): recorded chart parts differ"
+
+
+def test_pending_points_are_written_as_openpyxl_writes_points():
+    """`PendingPoints` writes a cache's points as text; openpyxl's own serialisation of the
+    same points (NumVal objects) is the reference, for values whose text is tricky."""
+    from openpyxl.chart import Reference, ScatterChart, Series
+    from openpyxl.chart.data_source import NumData, NumVal
+    from openpyxl.workbook import Workbook
+    from openpyxl.xml.functions import tostring
+
+    from workbook.recording import PendingPoints, _chart_xml
+
+    values = [0.0, -0.0, 1e-7, -2.5e-300, 1e16, 123456789.123456789, 1 / 3, 360.0, -45.0]
+    ws = Workbook().active
+
+    def chart(x_cache, y_cache):
+        made = ScatterChart()
+        series = Series(Reference(ws, min_col=2, min_row=1, max_row=len(values)),
+                        Reference(ws, min_col=1, min_row=1, max_row=len(values)), title="s")
+        series.xVal.numRef.numCache, series.yVal.numRef.numCache = x_cache(), y_cache()
+        made.series.append(series)
+        return made
+
+    def real():
+        return NumData(formatCode="General", ptCount=len(values),
+                       pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(values)])
+
+    direct = tostring(chart(real, real)._write())
+    assert _chart_xml(chart(lambda: PendingPoints(values), lambda: PendingPoints(values))) == direct
+    # A chart that also holds an openpyxl cache gets every point as openpyxl's objects.
+    assert _chart_xml(chart(lambda: PendingPoints(values), real)) == direct
