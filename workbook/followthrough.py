@@ -20,17 +20,20 @@ import math
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
 from openpyxl.utils import get_column_letter, range_boundaries
 from openpyxl.utils.cell import coordinate_to_tuple
 
-from .formulas import FormulaError, cell_value, evaluate
+from .cellreader import SubmissionCells, cell_position
+from .formulas import FormulaError, cell_value, compile_formula
 from .ledger import Cell, Ledger, LedgerEntry, values_agree
 from .messages import consistent_reason
 
-__all__ = ["StudentValues", "consistent_cells", "consistent_reason", "follow_through"]
+__all__ = ["KeyPlan", "StudentValues", "consistent_cells", "consistent_reason",
+           "follow_through"]
 
 ReadCell = Callable[[str, str], Any]
 """(sheet, coordinate) → the value the submission saved there."""
@@ -47,15 +50,123 @@ def _number(value: Any) -> float:
     return float(value)
 
 
+@lru_cache(maxsize=4096)
+def _area(ref: str) -> tuple[int, int, tuple[str, ...]]:
+    """(rows, columns, the coordinates row by row) of ``A5`` or ``A5:B28``."""
+    if ":" not in ref:
+        return 1, 1, (ref,)
+    min_col, min_row, max_col, max_row = range_boundaries(ref)
+    return (max_row - min_row + 1, max_col - min_col + 1,
+            tuple(f"{get_column_letter(c)}{r}" for r in range(min_row, max_row + 1)
+                  for c in range(min_col, max_col + 1)))
+
+
+class KeyPlan:
+    """What follow-through needs of a key's expectations that no submission changes: the
+    ledger of the key's formulas, and per cell its array position, tolerance and inputs.
+    One plan serves every submission of a class (`plan_of`)."""
+
+    def __init__(self, expectations: Sequence[Any]) -> None:
+        from .grading import tolerance_for
+
+        self._tolerance_for = tolerance_for
+        self.ledger = Ledger()
+        known: set[Cell] = set()
+        self.cells: list[Cell | None] = []
+        """Per expectation, its key cell in the ledger; None without a formula or key cell,
+        or when an earlier expectation has that cell."""
+        for e in expectations:
+            cell = (e.sheet, e.cell)
+            if not (e.formula and e.cell) or cell in known:
+                self.cells.append(None)
+                continue
+            expected = e.value if isinstance(e.value, str) else 0.0  # no student's value
+            self.ledger.add(LedgerEntry(e.sheet, e.cell, e.name, e.index, e.formula,
+                                        expected, e.quantity, e.equation))
+            known.add(cell)
+            self.cells.append(cell)
+        self._positions: dict[Cell, int] = {}
+        self._tolerances: dict[Cell, tuple[float, float]] = {}
+        self._inputs: dict[Cell, tuple[tuple[str, Cell], ...]] = {}
+        self._name_ranges: dict[str, tuple[str, str] | None] = {}
+
+    def entry(self, cell: Cell) -> LedgerEntry | None:
+        try:
+            return self.ledger.at(*cell)
+        except KeyError:
+            return None
+
+    def position(self, entry: LedgerEntry) -> int:
+        cell = (entry.sheet, entry.cell)
+        if cell not in self._positions:
+            self._positions[cell] = self.ledger.array_position(entry)
+        return self._positions[cell]
+
+    def tolerance(self, entry: LedgerEntry) -> tuple[float, float]:
+        """(relative, absolute) tolerance of the cell (`workbook.grading.tolerance_for`)."""
+        cell = (entry.sheet, entry.cell)
+        if cell not in self._tolerances:
+            tol = self._tolerance_for(entry.name, entry.index, entry.quantity)
+            self._tolerances[cell] = (tol.rel, tol.abs)
+        return self._tolerances[cell]
+
+    def inputs(self, entry: LedgerEntry) -> tuple[tuple[str, Cell], ...]:
+        """(label, cell) of every entry the cell's formula reads: its defined name, or
+        ``Sheet!A1`` for a cell no name covers."""
+        cell = (entry.sheet, entry.cell)
+        if cell not in self._inputs:
+            self._inputs[cell] = tuple((read.name or f"{read.sheet}!{read.cell}",
+                                        (read.sheet, read.cell))
+                                       for read in self.ledger.reads(entry))
+        return self._inputs[cell]
+
+    def name_range(self, name: str) -> tuple[str, str] | None:
+        """(sheet, bounding range) of a defined name the ledger holds on one sheet, else
+        None (given data, or a name across sheets: read from the submission)."""
+        if name not in self._name_ranges:
+            entries = self.ledger.named(name)
+            self._name_ranges[name] = (entries[0].sheet, _bounding_range(entries)) \
+                if entries and len({e.sheet for e in entries}) == 1 else None
+        return self._name_ranges[name]
+
+
+_PLANS: dict[tuple, KeyPlan] = {}
+_PLAN_OF: dict[int, tuple[tuple, KeyPlan]] = {}
+
+
+def plan_of(expectations: Sequence[Any]) -> KeyPlan:
+    """The `KeyPlan` of these expectations, made once for every student of a class (their
+    values differ, their cells and formulas do not)."""
+    frozen = isinstance(expectations, tuple)  # a class key's: the same object every time
+    if frozen:
+        known = _PLAN_OF.get(id(expectations))
+        if known is not None and known[0] is expectations:
+            return known[1]
+    signature = tuple((e.sheet, e.cell, e.name, e.index, e.formula, e.quantity, e.equation,
+                       isinstance(e.value, str)) for e in expectations)
+    plan = _PLANS.get(signature)
+    if plan is None:
+        if len(_PLANS) >= 8:
+            _PLANS.clear()
+        plan = _PLANS[signature] = KeyPlan(expectations)
+    if frozen:
+        if len(_PLAN_OF) >= 10_000:
+            _PLAN_OF.clear()
+        _PLAN_OF[id(expectations)] = (expectations, plan)
+    return plan
+
+
 class StudentValues:
     """A `workbook.formulas.Resolver` over a submission: the student's found answers at
-    the key's cells, the submission's own cells for everything else (the given data)."""
+    the key's cells, the submission's own cells for everything else (the given data).
+    A range read by several formulas is read once."""
 
-    def __init__(self, ledger: Ledger, found: Mapping[Cell, Any], read_cell: ReadCell,
+    def __init__(self, plan: KeyPlan, found: Mapping[Cell, Any], read_cell: ReadCell,
                  read_name: Callable[[str], np.ndarray | None]) -> None:
-        self.ledger, self.found = ledger, found
+        self.plan, self.found = plan, found
         self.read_cell, self.read_name = read_cell, read_name
         self._names: dict[str, np.ndarray] = {}
+        self._ranges: dict[tuple[str, str], np.ndarray] = {}
 
     def _value(self, sheet: str, coordinate: str) -> float:
         key = (sheet, coordinate)
@@ -64,19 +175,20 @@ class StudentValues:
         return _number(self.read_cell(sheet, coordinate))
 
     def cells(self, sheet: str, ref: str) -> np.ndarray:
-        if ":" not in ref:
-            return np.array([[self._value(sheet, ref)]])
-        min_col, min_row, max_col, max_row = range_boundaries(ref)
-        return np.array([[self._value(sheet, f"{get_column_letter(c)}{r}")
-                          for c in range(min_col, max_col + 1)]
-                         for r in range(min_row, max_row + 1)], dtype=float).reshape(
-            max_row - min_row + 1, max_col - min_col + 1)
+        block = self._ranges.get((sheet, ref))
+        if block is None:
+            rows, columns, coordinates = _area(ref)
+            block = np.array([self._value(sheet, c) for c in coordinates],
+                             dtype=float).reshape(rows, columns)
+            block.setflags(write=False)  # shared by the formulas that read it
+            self._ranges[(sheet, ref)] = block
+        return block
 
     def name(self, name: str) -> np.ndarray:
         if name not in self._names:
-            entries = self.ledger.named(name)
-            if entries and len({e.sheet for e in entries}) == 1:
-                self._names[name] = self.cells(entries[0].sheet, _bounding_range(entries))
+            where = self.plan.name_range(name)
+            if where is not None:
+                self._names[name] = self.cells(*where)
             else:
                 values = self.read_name(name)
                 if values is None:
@@ -94,39 +206,40 @@ def _bounding_range(entries: list[LedgerEntry]) -> str:
     return f"{get_column_letter(min_col)}{min_row}:{get_column_letter(max_col)}{max_row}"
 
 
-def consistent_cells(ledger: Ledger, wrong: Mapping[Cell, float], values: StudentValues,
-                     agrees: Callable[[LedgerEntry, float, float], bool],
+def consistent_cells(plan: KeyPlan, wrong: Mapping[Cell, float], values: StudentValues,
                      differs: set[Cell]) -> dict[Cell, tuple[str, ...]]:
     """The wrong cells that are consistent with the student's own inputs.
 
-    ``wrong`` maps each wrong answer's key cell to the number the student saved;
-    ``agrees(entry, found, implied)`` applies the cell's grading tolerance;
-    ``differs`` holds the cells whose found value is not the key's (wrong, missing, or
-    right but rounded), so the result names, per consistent cell, the defined names of
-    the inputs that differ (what the error was carried forward from; empty when none).
+    ``wrong`` maps each wrong answer's key cell to the number the student saved; a cell
+    is consistent when its formula, evaluated on ``values``, gives that number within
+    the cell's grading tolerance.  ``differs`` holds the cells whose found value is not
+    the key's (wrong, missing, or right but rounded), so the result names, per
+    consistent cell, the defined names of the inputs that differ (what the error was
+    carried forward from; empty when none).
     """
     out: dict[Cell, tuple[str, ...]] = {}
     results: dict[tuple[str, str], np.ndarray | None] = {}
     for cell, found in wrong.items():
-        try:
-            entry = ledger.at(*cell)
-        except KeyError:
+        entry = plan.entry(cell)
+        if entry is None:
             continue
         key = (entry.sheet, entry.formula)
         if key not in results:
             try:
-                results[key] = evaluate(entry.formula, entry.sheet, values)
+                results[key] = compile_formula(entry.formula, entry.sheet)(values)
             except (FormulaError, ValueError, IndexError, np.linalg.LinAlgError):
                 results[key] = None
         result = results[key]
         if result is None:
             continue
-        implied = cell_value(result, ledger.array_position(entry))
-        if math.isfinite(implied) and agrees(entry, found, implied):
-            upstream = []
-            for read in ledger.reads(entry):
-                label = read.name or f"{read.sheet}!{read.cell}"
-                if (read.sheet, read.cell) in differs and label not in upstream:
+        implied = cell_value(result, plan.position(entry))
+        if not math.isfinite(implied):
+            continue
+        rel, floor = plan.tolerance(entry)
+        if abs(found - implied) <= max(rel * abs(implied), floor):
+            upstream: list[str] = []
+            for label, read in plan.inputs(entry):
+                if read in differs and label not in upstream:
                     upstream.append(label)
             out[cell] = tuple(upstream)
     return out
@@ -139,7 +252,7 @@ def _name_reader(wb: Any) -> Callable[[str], np.ndarray | None]:
         cells = named_cells(wb, name)
         if cells is None:
             return None
-        rows = sorted({range_boundaries(coord)[1] for _, coord, _ in cells})
+        rows = {(cell_position(coord) or (0, 0))[0] for _, coord, _ in cells}
         values = np.array([_number(c.value) for _, _, c in cells], dtype=float)
         return values.reshape(len(rows), -1) if values.size % len(rows) == 0 else \
             values.reshape(1, -1)
@@ -151,9 +264,13 @@ def _cell_reader(wb: Any, offsets: Callable[[], Mapping[str, tuple[int, int]]]) 
     who inserted rows above a block moved the given data with it); ``offsets`` is called
     once, on the first read."""
     known: list[Mapping[str, tuple[int, int]]] = []
+    sheets = set(wb.sheetnames)
+    # the streamed reader answers a coordinate directly; an openpyxl workbook by its sheet
+    cell_at = wb.cell if isinstance(wb, SubmissionCells) else \
+        (lambda sheet, coordinate: wb[sheet][coordinate])
 
     def read(sheet: str, coordinate: str) -> Any:
-        if sheet not in wb.sheetnames:
+        if sheet not in sheets:
             return None
         if not known:
             known.append(offsets())
@@ -163,7 +280,7 @@ def _cell_reader(wb: Any, offsets: Callable[[], Mapping[str, tuple[int, int]]]) 
             if row + d_row < 1 or col + d_col < 1:
                 return None
             coordinate = f"{get_column_letter(col + d_col)}{row + d_row}"
-        return wb[sheet][coordinate].value
+        return cell_at(sheet, coordinate).value
     return read
 
 
@@ -173,8 +290,12 @@ def _offsets(expectations: Sequence[Any], results: Sequence[Any]) -> dict[str, t
     moves: dict[str, Counter] = {}
     for e, r in zip(expectations, results, strict=True):
         if e.cell and r.cell and e.sheet == r.sheet:
-            (r0, c0), (r1, c1) = coordinate_to_tuple(e.cell), coordinate_to_tuple(r.cell)
-            moves.setdefault(e.sheet, Counter())[(r1 - r0, c1 - c0)] += 1
+            if e.cell == r.cell:
+                move = (0, 0)
+            else:
+                (r0, c0), (r1, c1) = coordinate_to_tuple(e.cell), coordinate_to_tuple(r.cell)
+                move = (r1 - r0, c1 - c0)
+            moves.setdefault(e.sheet, Counter())[move] += 1
     return {sheet: counter.most_common(1)[0][0] for sheet, counter in moves.items()}
 
 
@@ -184,35 +305,26 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
     `workbook.grading.Expectation`) with every wrong cell that is consistent with the
     student's own inputs turned 'consistent', its reason saying with what.  Expectations
     without a formula or key cell (a key of an older version) are left as they are."""
-    from .grading import tolerance_for
-
     wrong_cells = [i for i, r in enumerate(results) if r.status == "wrong"
                    and not isinstance(r.found, bool) and isinstance(r.found, int | float)
                    and expectations[i].formula and expectations[i].cell]
     if not wrong_cells:
         return list(results)
-    ledger = Ledger()
+    plan = plan_of(expectations)
     found: dict[Cell, Any] = {}
     differs: set[Cell] = set()
-    for e, r in zip(expectations, results, strict=True):
-        if not (e.formula and e.cell) or (e.sheet, e.cell) in found:
+    for e, r, cell in zip(expectations, results, plan.cells, strict=True):
+        if cell is None:
             continue
-        ledger.add(LedgerEntry(e.sheet, e.cell, e.name, e.index, e.formula, e.value,
-                               e.quantity, e.equation))
-        found[(e.sheet, e.cell)] = r.found
+        found[cell] = r.found
         if r.status != "right" or not values_agree(r.found, e.value):
-            differs.add((e.sheet, e.cell))
+            differs.add(cell)
     wrong = {(expectations[i].sheet, expectations[i].cell): float(results[i].found)
              for i in wrong_cells}
-
-    def agrees(entry: LedgerEntry, value: float, implied: float) -> bool:
-        tol = tolerance_for(entry.name, entry.index, entry.quantity)
-        return abs(value - implied) <= max(tol.rel * abs(implied), tol.abs)
-
-    values = StudentValues(ledger, found,
+    values = StudentValues(plan, found,
                            _cell_reader(wb, lambda: _offsets(expectations, results)),
                            _name_reader(wb))
-    consistent = consistent_cells(ledger, wrong, values, agrees, differs)
+    consistent = consistent_cells(plan, wrong, values, differs)
     out = list(results)
     for i in wrong_cells:
         upstream = consistent.get((expectations[i].sheet, expectations[i].cell))

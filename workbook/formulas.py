@@ -12,7 +12,9 @@ broadcast as a spreadsheet broadcasts a column against a row; a text or empty in
 is NaN, so any result built on it is NaN (never "consistent").
 
 `references` lists what a formula reads, for the dependency graph of the ledger
-(`workbook.ledger.Ledger.reads`); `evaluate` computes it through a `Resolver`.
+(`workbook.ledger.Ledger.reads`); `evaluate` computes it through a `Resolver`, by
+`compile_formula`: each formula parsed and turned into closures once, then run for
+every submission of a class.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ __all__ = [
     "FUNCTIONS",
     "parse",
     "references",
+    "compile_formula",
     "evaluate",
     "cell_value",
 ]
@@ -317,58 +320,112 @@ def _rows(ref: str) -> np.ndarray:
     return np.arange(min_row, max_row + 1, dtype=float).reshape(-1, 1)
 
 
+Compiled = Callable[[Resolver], np.ndarray]
+"""A formula turned into a function of the `Resolver` it reads through."""
+
+
+def _constant(value: np.ndarray) -> Compiled:
+    value.setflags(write=False)  # shared by every evaluation: no caller may change it
+    return lambda resolver: value
+
+
+def _failing(message: str) -> Compiled:
+    """What the evaluator does not know, raised only when evaluated (an IF branch that is
+    never taken may hold it)."""
+    def fail(resolver: Resolver) -> np.ndarray:
+        raise FormulaError(message)
+    return fail
+
+
+def _compile(node: tuple, sheet: str) -> Compiled:
+    """One syntax-tree node as nested closures: the tree is walked once per formula,
+    not once per evaluation."""
+    kind = node[0]
+    if kind == "num":
+        return _constant(_as2d(node[1]))
+    if kind == "arr":
+        return _constant(np.array(node[1], dtype=float))
+    if kind == "str":  # a text value (IF's "" for a check not yet computable)
+        return _constant(_as2d(math.nan))
+    if kind == "ref":
+        ref_sheet, ref = node[1].sheet or sheet, node[1].ref
+        return lambda resolver: resolver.cells(ref_sheet, ref)
+    if kind == "name":
+        name = node[1].name
+        return lambda resolver: resolver.name(name)
+    if kind == "neg":
+        operand = _compile(node[1], sheet)
+        return lambda resolver: -operand(resolver)
+    if kind == "pct":
+        operand = _compile(node[1], sheet)
+        return lambda resolver: operand(resolver) / 100.0
+    if kind == "bin":
+        op = _OPS.get(node[1])
+        if op is None:
+            return _failing(f"operator {node[1]} is not evaluated")
+        left, right = _compile(node[2], sheet), _compile(node[3], sheet)
+        return lambda resolver: op(left(resolver), right(resolver))
+    if kind == "call":
+        return _compile_call(node[1], node[2], sheet)
+    return _failing(f"{kind} is not evaluated")
+
+
+def _compile_call(fname: str, args: tuple, sheet: str) -> Compiled:
+    if fname == "IF":  # only the branch taken is evaluated, as a spreadsheet does
+        if not 2 <= len(args) <= 3:
+            return _failing("IF takes 2 or 3 arguments")
+        test, then = _compile(args[0], sheet), _compile(args[1], sheet)
+        otherwise = _compile(args[2], sheet) if len(args) == 3 else _constant(_as2d(0.0))
+
+        def branch(resolver: Resolver) -> np.ndarray:
+            flag = test(resolver).ravel()
+            if flag.size != 1 or not math.isfinite(flag[0]):
+                return _as2d(math.nan)
+            return then(resolver) if flag[0] else otherwise(resolver)
+        return branch
+    if fname in ("ROW", "COLUMN"):
+        if fname == "COLUMN" or len(args) != 1 or args[0][0] != "ref":
+            return _failing(f"{fname} is evaluated only as ROW(range)")
+        return _constant(_rows(args[0][1].ref))
+    fn = FUNCTIONS.get(fname)
+    if fn is None:
+        return _failing(f"function {fname} is not evaluated")
+    compiled = tuple(_compile(a, sheet) for a in args)
+    if len(compiled) == 1:
+        (only,) = compiled
+        return lambda resolver: _as2d(fn(only(resolver)))
+    return lambda resolver: _as2d(fn(*[a(resolver) for a in compiled]))
+
+
+@lru_cache(maxsize=8192)
+def compile_formula(formula: str, sheet: str) -> Compiled:
+    """``formula`` written on ``sheet`` as a function of a `Resolver`, parsed and compiled
+    once (cached): a class's submissions share the key's formulas.
+
+    Raises
+    ------
+    FormulaError
+        If the formula cannot be read (what it uses but the evaluator does not know
+        raises when evaluated).
+    """
+    compiled = _compile(parse(formula), sheet)
+
+    def run(resolver: Resolver) -> np.ndarray:
+        with np.errstate(all="ignore"):
+            return compiled(resolver)
+    return run
+
+
 def evaluate(formula: str, sheet: str, resolver: Resolver) -> np.ndarray:
-    """The value of ``formula`` written on ``sheet``, as a 2-D float array.
+    """The value of ``formula`` written on ``sheet``, as a 2-D float array
+    (`compile_formula`, then evaluated through ``resolver``).
 
     Raises
     ------
     FormulaError
         If the formula uses what this evaluator does not know.
     """
-
-    def ev(node: tuple) -> np.ndarray:
-        kind = node[0]
-        if kind == "num":
-            return _as2d(node[1])
-        if kind == "arr":
-            return np.array(node[1], dtype=float)
-        if kind == "ref":
-            return resolver.cells(node[1].sheet or sheet, node[1].ref)
-        if kind == "name":
-            return resolver.name(node[1].name)
-        if kind == "neg":
-            return -ev(node[1])
-        if kind == "pct":
-            return ev(node[1]) / 100.0
-        if kind == "bin":
-            op = _OPS.get(node[1])
-            if op is None:
-                raise FormulaError(f"operator {node[1]} is not evaluated")
-            return op(ev(node[2]), ev(node[3]))
-        if kind == "str":  # a text value (IF's "" for a check not yet computable)
-            return _as2d(math.nan)
-        if kind == "call":
-            fname, args = node[1], node[2]
-            if fname == "IF":  # only the branch taken is evaluated, as a spreadsheet does
-                if not 2 <= len(args) <= 3:
-                    raise FormulaError("IF takes 2 or 3 arguments")
-                test = ev(args[0]).ravel()
-                if test.size != 1 or not math.isfinite(test[0]):
-                    return _as2d(math.nan)
-                return ev(args[1]) if test[0] else (ev(args[2]) if len(args) == 3
-                                                    else _as2d(0.0))
-            if fname in ("ROW", "COLUMN"):
-                if fname == "COLUMN" or len(args) != 1 or args[0][0] != "ref":
-                    raise FormulaError(f"{fname} is evaluated only as ROW(range)")
-                return _rows(args[0][1].ref)
-            fn = FUNCTIONS.get(fname)
-            if fn is None:
-                raise FormulaError(f"function {fname} is not evaluated")
-            return _as2d(fn(*(ev(a) for a in args)))
-        raise FormulaError(f"{kind} is not evaluated")
-
-    with np.errstate(all="ignore"):
-        return ev(parse(formula))
+    return compile_formula(formula, sheet)(resolver)
 
 
 def cell_value(result: np.ndarray, position: int) -> float:

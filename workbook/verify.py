@@ -68,26 +68,29 @@ def _grade(wb: Workbook, expectations: Sequence[Expectation]) -> list[CellResult
     results = []
     cache: dict[str, list[tuple[str, str, Cell]] | None] = {}
     for e in expectations:
-        if e.name not in cache:
-            cache[e.name] = named_cells(wb, e.name)
-        cells = cache[e.name]
-        verdict = {"name": e.name, "index": e.index, "quantity": e.quantity,
-                   "expected": e.value, "equation": e.equation}
+        cells = cache.get(e.name, _UNREAD)
+        if cells is _UNREAD:
+            cells = cache[e.name] = named_cells(wb, e.name)
+        # CellResult's fields in order: name, index, quantity, sheet, cell, expected,
+        # found, status, reason, equation (built positionally: hundreds per submission)
         if cells is None:
-            results.append(CellResult(**verdict, sheet=e.sheet, cell="", found=None,
-                                      status="missing",
-                                      reason=f"defined name {e.name} not found"))
-            continue
-        if e.index >= len(cells):
-            results.append(CellResult(**verdict, sheet=cells[0][0], cell="", found=None,
-                                      status="missing",
-                                      reason=f"outside the range of {e.name}"))
-            continue
-        sheet, coordinate, cell = cells[e.index]
-        status, reason = grade_value(e, cell.value, cell)
-        results.append(CellResult(**verdict, sheet=sheet, cell=coordinate, found=cell.value,
-                                  status=status, reason=reason))
+            results.append(CellResult(e.name, e.index, e.quantity, e.sheet, "", e.value, None,
+                                      "missing", f"defined name {e.name} not found",
+                                      e.equation))
+        elif e.index >= len(cells):
+            results.append(CellResult(e.name, e.index, e.quantity, cells[0][0], "", e.value,
+                                      None, "missing", f"outside the range of {e.name}",
+                                      e.equation))
+        else:
+            sheet, coordinate, cell = cells[e.index]
+            value = cell.value
+            status, reason = grade_value(e, value, cell)
+            results.append(CellResult(e.name, e.index, e.quantity, sheet, coordinate, e.value,
+                                      value, status, reason, e.equation))
     return results
+
+
+_UNREAD = object()
 
 
 FOLLOW_THROUGH = True
