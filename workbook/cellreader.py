@@ -334,7 +334,7 @@ class _SheetPart(_Handler):
 
     def __init__(self, path: Path, sheet: str, wanted: set[str], limits: ReadLimits) -> None:
         self.path, self.sheet, self.wanted, self.limits = path, sheet, wanted, limits
-        self.found: dict[str, tuple[str, str | None, bool]] = {}
+        self.found = _Found()
         self.count = 0
         self._row = 0
         self._col = 0
@@ -412,7 +412,7 @@ class _SheetPart(_Handler):
             self._phonetic -= 1
         elif local == "c":
             text = None if self._buf is None else "".join(self._buf)
-            self.found[self._cell] = (self._type, text, self._formula)
+            _record(self.found, self._cell, self._type, text, self._formula)
             self._cell = None
 
 
@@ -481,17 +481,57 @@ _PHONETIC = re.compile(rb"<" + _NS + rb"rPh\b.*?</" + _NS + rb"rPh\s*>", re.S)
 _UNUSUAL = re.compile(rb"<!\[CDATA\[|<!--|<\?(?!xml\s)")
 
 
+class _Found(dict):
+    """The wanted cells of a sheet, coordinate → `NamedCell`; ``shared`` holds the cells
+    that refer to a shared string, with the index text, until the strings are read."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.shared: list[tuple[NamedCell, str]] = []
+
+
+def _record(found: _Found, ref: str, kind: str, text: str | None, formula: bool) -> None:
+    """One wanted cell as a `NamedCell` (a shared string's value follows in
+    `_Package.read`)."""
+    if text is None:
+        cell = NamedCell(ref, None, "n", formula)
+    elif kind == "n":
+        cell = NamedCell(ref, _number(text), "n", formula)
+    elif kind == "s":
+        cell = NamedCell(ref, None, "s", formula)
+        found.shared.append((cell, text))
+    else:
+        value, data_type = _cell_value(kind, text, {})
+        cell = NamedCell(ref, value, data_type, formula)
+    found[ref] = cell
+
+
+# A cell element that does not begin with r="…" (no r, or another attribute first):
+# where none is, every cell names itself as spreadsheets write them.
+_NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[>/])')
+_KEEP_PART_BYTES = 2 * 1024 * 1024
+"""A checked sheet part up to this size is kept for a second read of its sheet."""
+_KEEP_TOTAL_BYTES = 8 * 1024 * 1024
+
+
 def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
-                wanted: set[str], limits: ReadLimits) -> dict[str, tuple[str, str | None, bool]]:
-    """The wanted cells of one sheet part: (type, text, has a formula) by coordinate.
+                wanted: set[str], limits: ReadLimits,
+                checked: dict[str, bytes] | None = None) -> _Found:
+    """The wanted cells of one sheet part, by coordinate.
 
     expat checks the whole part first (well-formed, no DTD), without a callback per
     element; the cells are then found in the checked bytes by their tags, which costs a
     fraction of a callback per element.  A part in another encoding than UTF-8 or with
     CDATA, comments or processing instructions goes through expat's callbacks
-    (`_SheetPart`) instead.
+    (`_SheetPart`) instead.  ``checked`` keeps the checked bytes of small parts (part →
+    bytes), so a second read of a sheet is not inflated and checked again.
     """
-    data = _stream(path, archive, part, None, limits, keep=True)
+    data = checked.get(part) if checked is not None else None
+    if data is None:
+        data = _stream(path, archive, part, None, limits, keep=True)
+        if checked is not None and len(data) <= _KEEP_PART_BYTES and \
+                sum(map(len, checked.values())) + len(data) <= _KEEP_TOTAL_BYTES:
+            checked[part] = data
     head = data[:200]
     utf8 = not head.startswith((b"\xff\xfe", b"\xfe\xff")) and (
         b"encoding" not in head.split(b"?>", 1)[0]
@@ -501,14 +541,18 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
         _stream(path, archive, part, scan, limits)
         return scan.found
     prefixed = b":c" in data  # elements with a namespace prefix (<x:c>): rare
-    count = len(_ANY_CELL.findall(data)) if prefixed else \
-        data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
+    self_named = not prefixed and _NOT_SELF_NAMED.search(data) is None
+    if self_named:
+        count = data.count(b'<c r="')
+    else:
+        count = len(_ANY_CELL.findall(data)) if prefixed else \
+            data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
     if count > limits.max_sheet_cells:
         _raise(InputLimitError, path,
                f"sheet {one_line(sheet)!r} holds more than {limits.max_sheet_cells} cells",
                "an exercise holds far fewer; delete what does not belong and save again")
-    found: dict[str, tuple[str, str | None, bool]] = {}
-    if not prefixed and count == data.count(b'<c r="'):
+    found = _Found()
+    if self_named:
         # Every cell names itself first, as every spreadsheet writes: one pattern finds
         # them all, and only the wanted ones cost more than a set lookup.
         every = isinstance(wanted, _AllCells)
@@ -525,13 +569,13 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
     return found
 
 
-def _keep(found: dict[str, tuple[str, str | None, bool]], ref: str, attrs: bytes,
-          empty: bytes, inner: bytes, sheet: str, path: Path, limits: ReadLimits) -> None:
+def _keep(found: _Found, ref: str, attrs: bytes, empty: bytes, inner: bytes, sheet: str,
+          path: Path, limits: ReadLimits) -> None:
     """Record one wanted cell: its type, its text (entities resolved), whether it holds
     a formula."""
     kind = _type_attr(attrs) if b"t" in attrs else "n"
     if empty:
-        found[ref] = (kind, None, False)
+        _record(found, ref, kind, None, False)
         return
     formula = b"<f" in inner or (b":f" in inner and _FORMULA.search(inner) is not None)
     raw = _inline_text(inner) if kind == "inlineStr" else _value_text(inner)
@@ -545,7 +589,7 @@ def _keep(found: dict[str, tuple[str, str | None, bool]], ref: str, attrs: bytes
                    f"cell {one_line(sheet)}!{ref} holds more than "
                    f"{limits.max_string_chars} characters",
                    "a cell of an exercise holds a number; delete the text and save again")
-    found[ref] = (kind, text, formula)
+    _record(found, ref, kind, text, formula)
 
 
 def _type_attr(attrs: bytes) -> str:
@@ -857,6 +901,7 @@ class _Package:
         self.path, self.limits, self.formulas = path, limits, formulas
         self.archive = archive
         self.members = set(self.archive.namelist())
+        self.checked: dict[str, bytes] = {}
         book = _WorkbookPart(path, limits)
         _stream(path, self.archive, workbook_part, book, limits)
         rels = _Relationships()
@@ -882,25 +927,26 @@ class _Package:
 
     def read(self, wanted: dict[str, set[str]]) -> dict[str, dict[str, NamedCell]]:
         """The wanted cells (sheet → coordinates), each sheet part parsed once."""
-        raw = {sheet: _scan_sheet(self.path, self.archive, self.sheet_parts[sheet], sheet,
-                                  coordinates, self.limits)
-               for sheet, coordinates in wanted.items() if sheet in self.sheet_parts}
-        indices = {int(t.strip()) for found in raw.values() for kind, t, _ in found.values()
-                   if kind == "s" and t is not None and t.strip().isdigit()
-                   and len(t.strip()) <= 9}
-        strings: dict[int, str] = {}
-        if indices and self.shared in self.members:
-            scan = _SharedStrings(self.path, indices, self.limits)
-            _stream(self.path, self.archive, self.shared, scan, self.limits)
-            strings = scan.texts
-        cells: dict[str, dict[str, NamedCell]] = {}
-        for sheet, found in raw.items():
-            out = cells[sheet] = {}
-            for coordinate, (kind, text, formula) in found.items():
-                value, data_type = _cell_value(kind, text, strings)
-                if self.formulas and formula:
-                    value, data_type = "=", "f"
-                out[coordinate] = NamedCell(coordinate, value, data_type, formula)
+        cells: dict[str, dict[str, NamedCell]] = {
+            sheet: _scan_sheet(self.path, self.archive, self.sheet_parts[sheet], sheet,
+                               coordinates, self.limits, self.checked)
+            for sheet, coordinates in wanted.items() if sheet in self.sheet_parts}
+        shared = [item for found in cells.values() for item in found.shared]  # type: ignore[attr-defined]
+        if shared:
+            indices = {int(t.strip()) for _, t in shared
+                       if t.strip().isdigit() and len(t.strip()) <= 9}
+            strings: dict[int, str] = {}
+            if indices and self.shared in self.members:
+                scan = _SharedStrings(self.path, indices, self.limits)
+                _stream(self.path, self.archive, self.shared, scan, self.limits)
+                strings = scan.texts
+            for cell, text in shared:
+                cell.value, cell.data_type = _cell_value("s", text, strings)
+        if self.formulas:
+            for found in cells.values():
+                for cell in found.values():
+                    if cell.formula:
+                        cell.value, cell.data_type = "=", "f"
         return cells
 
 
