@@ -579,17 +579,21 @@ def _keep(found: _Found, ref: str, attrs: bytes, empty: bytes, inner: bytes, she
         return
     formula = b"<f" in inner or (b":f" in inner and _FORMULA.search(inner) is not None)
     raw = _inline_text(inner) if kind == "inlineStr" else _value_text(inner)
-    text = None
-    if raw is not None:
-        text = raw.decode("utf-8", "replace")
-        if "&" in text:
-            text = html.unescape(text)
-        if len(text) > limits.max_string_chars:
-            _raise(InputLimitError, path,
-                   f"cell {one_line(sheet)}!{ref} holds more than "
-                   f"{limits.max_string_chars} characters",
-                   "a cell of an exercise holds a number; delete the text and save again")
-    _record(found, ref, kind, text, formula)
+    if raw is None:
+        _record(found, ref, kind, None, formula)
+        return
+    text = raw.decode("utf-8", "replace")
+    if "&" in text:
+        text = html.unescape(text)
+    if len(text) > limits.max_string_chars:
+        _raise(InputLimitError, path,
+               f"cell {one_line(sheet)}!{ref} holds more than "
+               f"{limits.max_string_chars} characters",
+               "a cell of an exercise holds a number; delete the text and save again")
+    if kind == "n":  # the common case, without a call more
+        found[ref] = NamedCell(ref, _number(text), "n", formula)
+    else:
+        _record(found, ref, kind, text, formula)
 
 
 def _type_attr(attrs: bytes) -> str:
@@ -763,17 +767,40 @@ class SubmissionCells:
     def cell(self, sheet: str, coordinate: str) -> NamedCell:
         """The cell at ``coordinate`` (``"C5"``); an empty one when the file has none.
 
-        A cell no name read covers (one a grader follows a formula to) is read with the
-        rest of its sheet, once, within the sheet's cell limit."""
+        A cell not read yet (one a grader follows a formula to) is read with the defined
+        name that covers it, when one not read yet does (the given ψ of a swing), else
+        with the rest of its sheet, once, within the sheet's cell limit."""
         found = self._cells.get(sheet, {}).get(coordinate)
         if found is None and self._reader is not None and sheet not in self._whole \
                 and sheet in self.sheetnames \
                 and coordinate not in self._read.get(sheet, ()):
-            self._whole.add(sheet)
-            for part_sheet, cells in self._reader.read({sheet: ALL_CELLS}).items():
-                self._cells.setdefault(part_sheet, {}).update(cells)
+            name = self._unread_name_covering(sheet, coordinate)
+            if name is not None:
+                self.named_cells(name)
+            else:
+                self._whole.add(sheet)
+                for part_sheet, cells in self._reader.read({sheet: ALL_CELLS}).items():
+                    self._cells.setdefault(part_sheet, {}).update(cells)
             found = self._cells.get(sheet, {}).get(coordinate)
         return found if found is not None else NamedCell(coordinate)
+
+    def _unread_name_covering(self, sheet: str, coordinate: str) -> str | None:
+        """A defined name not read yet, within the name limit, whose cells include this
+        one; None when there is none."""
+        position = cell_position(coordinate)
+        if position is None:
+            return None
+        row, col = position
+        for name, candidates in self._names.items():
+            if name in self._loaded:
+                continue
+            chosen = _chosen(candidates)
+            if chosen.areas is None or chosen.size > self.limits.max_name_cells:
+                continue
+            for area_sheet, (r1, c1, r2, c2) in chosen.areas:
+                if area_sheet == sheet and r1 <= row <= r2 and c1 <= col <= c2:
+                    return name
+        return None
 
     def __getitem__(self, sheet: str) -> _SheetView:
         if sheet not in self.sheetnames:
@@ -792,7 +819,7 @@ class SubmissionCells:
         candidates = self._names.get(name)
         if not candidates:
             return None
-        chosen = next((n for n in candidates if n.sheet_scope is None), candidates[0])
+        chosen = _chosen(candidates)
         if chosen.areas is None:
             return None
         if chosen.size > self.limits.max_name_cells:
@@ -811,9 +838,22 @@ class SubmissionCells:
         for sheet, area in chosen.areas:
             if sheet not in self.sheetnames:
                 return None
+            known = self._cells.get(sheet, {})
             for coordinate in area_coordinates(area):
-                out.append((sheet, coordinate, self.cell(sheet, coordinate)))
+                found = known.get(coordinate)
+                if found is None:  # empty, or to be read with its sheet
+                    found = self.cell(sheet, coordinate)
+                    known = self._cells.get(sheet, {})
+                out.append((sheet, coordinate, found))
         return out or None
+
+
+def _chosen(candidates: list[_Name]) -> _Name:
+    """Of the names of one text, the workbook-scope one, else the first."""
+    for candidate in candidates:
+        if candidate.sheet_scope is None:
+            return candidate
+    return candidates[0]
 
 
 @dataclass(frozen=True)

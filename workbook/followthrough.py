@@ -19,7 +19,6 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import replace
 from functools import lru_cache
 from typing import Any
 
@@ -329,6 +328,8 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
     for i in wrong_cells:
         upstream = consistent.get((expectations[i].sheet, expectations[i].cell))
         if upstream is not None:
-            out[i] = replace(out[i], status="consistent", upstream=upstream,
-                             reason=consistent_reason(upstream, lang))
+            r = out[i]
+            out[i] = type(r).of(r.name, r.index, r.quantity, r.sheet, r.cell, r.expected,
+                                r.found, "consistent", consistent_reason(upstream, lang),
+                                r.equation, upstream)
     return out

@@ -76,6 +76,19 @@ class CellResult:
     """For a 'consistent' cell: the defined names of the student's inputs that differ from
     the key (the error it carries forward, `workbook.followthrough`)."""
 
+    @classmethod
+    def of(cls, name: str, index: int, quantity: str, sheet: str, cell: str,
+           expected: float | str, found: Any, status: str, reason: str = "",
+           equation: str = "", upstream: tuple[str, ...] = ()) -> CellResult:
+        """The same result as ``CellResult(...)``, made without the frozen dataclass's
+        one ``object.__setattr__`` a field: verification makes one per answer cell,
+        160 000 for a class of 300."""
+        result = object.__new__(cls)
+        vars(result).update(name=name, index=index, quantity=quantity, sheet=sheet, cell=cell,
+                            expected=expected, found=found, status=status, reason=reason,
+                            equation=equation, upstream=upstream)
+        return result
+
     @property
     def where(self) -> str:
         single = quantity_kind(self.name, self.quantity) == "metric" and self.index == 0

@@ -71,22 +71,20 @@ def _grade(wb: Workbook, expectations: Sequence[Expectation]) -> list[CellResult
         cells = cache.get(e.name, _UNREAD)
         if cells is _UNREAD:
             cells = cache[e.name] = named_cells(wb, e.name)
-        # CellResult's fields in order: name, index, quantity, sheet, cell, expected,
-        # found, status, reason, equation (built positionally: hundreds per submission)
         if cells is None:
-            results.append(CellResult(e.name, e.index, e.quantity, e.sheet, "", e.value, None,
-                                      "missing", f"defined name {e.name} not found",
-                                      e.equation))
+            results.append(CellResult.of(e.name, e.index, e.quantity, e.sheet, "", e.value,
+                                         None, "missing", f"defined name {e.name} not found",
+                                         e.equation))
         elif e.index >= len(cells):
-            results.append(CellResult(e.name, e.index, e.quantity, cells[0][0], "", e.value,
-                                      None, "missing", f"outside the range of {e.name}",
-                                      e.equation))
+            results.append(CellResult.of(e.name, e.index, e.quantity, cells[0][0], "",
+                                         e.value, None, "missing",
+                                         f"outside the range of {e.name}", e.equation))
         else:
             sheet, coordinate, cell = cells[e.index]
             value = cell.value
             status, reason = grade_value(e, value, cell)
-            results.append(CellResult(e.name, e.index, e.quantity, sheet, coordinate, e.value,
-                                      value, status, reason, e.equation))
+            results.append(CellResult.of(e.name, e.index, e.quantity, sheet, coordinate,
+                                         e.value, value, status, reason, e.equation))
     return results
 
 
@@ -271,7 +269,7 @@ def _unpacked(item: SubmissionReport | tuple) -> SubmissionReport:
     if isinstance(item, SubmissionReport):
         return item
     head, cells = item
-    return SubmissionReport(**head, cells=[CellResult(*c) for c in cells])
+    return SubmissionReport(**head, cells=[CellResult.of(*c) for c in cells])
 
 
 def verify_submissions(paths: Iterable[str | Path], key: ClassKey | None = None, *,
