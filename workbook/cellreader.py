@@ -551,21 +551,67 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
         _raise(InputLimitError, path,
                f"sheet {one_line(sheet)!r} holds more than {limits.max_sheet_cells} cells",
                "an exercise holds far fewer; delete what does not belong and save again")
-    found = _Found()
     if self_named:
-        # Every cell names itself first, as every spreadsheet writes: one pattern finds
-        # them all, and only the wanted ones cost more than a set lookup.
-        every = isinstance(wanted, _AllCells)
-        wanted_bytes = frozenset() if every else _as_bytes(frozenset(wanted))
-        for start in _CELL_REF.finditer(data):
-            if every or start.group(1) in wanted_bytes:
-                cell = _PLAIN_CELL.match(data, start.start())
-                if cell is not None:
-                    _keep(found, cell.group(1).decode("ascii"), cell.group(2), cell.group(3),
-                          cell.group(4) or b"", sheet, path, limits)
-        return found
+        return _self_named_cells(data, wanted, sheet, path, limits)
+    found = _Found()
     for m, ref in _cells_in_order(data, wanted):
         _keep(found, ref, m.group(2), m.group(3), _content(data, m), sheet, path, limits)
+    return found
+
+
+def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
+                      limits: ReadLimits) -> _Found:
+    """The wanted cells of a sheet whose every cell names itself first (``<c r="C5"``), as
+    every spreadsheet writes: one pattern of the wanted coordinates finds them, so the
+    cells not wanted are passed over by the regular-expression engine.  A cell inside a
+    cell (never written by a spreadsheet) sends the sheet to the search cell by cell,
+    which reads such a cell as it always did."""
+    if isinstance(wanted, _AllCells):
+        pattern = _PLAIN_CELL
+    elif len(wanted) <= _PATTERN_MAX_CELLS:
+        pattern = _wanted_cells_pattern(frozenset(wanted))
+    else:
+        return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+    found = _Found()
+    for cell in pattern.finditer(data):
+        ref, attrs, empty, inner = cell.groups()
+        if inner is not None and b'<c r="' in inner:
+            return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+        _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
+    return found
+
+
+_PATTERN_MAX_CELLS = 4096
+"""Up to this many wanted cells of a sheet (an exercise wants a few hundred) are found
+by one pattern of their coordinates; more, by a set lookup per cell."""
+
+
+@functools.lru_cache(maxsize=64)
+def _wanted_cells_pattern(wanted: frozenset[str]) -> re.Pattern[bytes]:
+    """`_PLAIN_CELL` for these coordinates only (the same sheets recur in every file)."""
+    rows: dict[str, list[str]] = {}
+    for ref in sorted(wanted):
+        m = re.fullmatch(r"([A-Z]{1,3})([0-9]{1,7})", ref)
+        if m is not None:
+            rows.setdefault(m.group(1), []).append(m.group(2))
+    alternatives = "|".join(f"{column}(?:{'|'.join(numbers)})"
+                            for column, numbers in rows.items()) or "(?!)"
+    return re.compile(rb'<c r="(' + alternatives.encode("ascii") +
+                      rb')"([^>]*?)(?:(/)>|>(.*?)</c\s*>)', re.S)
+
+
+def _self_named_cells_by_search(data: bytes, wanted: set[str], sheet: str, path: Path,
+                                limits: ReadLimits) -> _Found:
+    """`_self_named_cells`, each cell matched in the whole part from its start tag."""
+    every = isinstance(wanted, _AllCells)
+    wanted_bytes = frozenset() if every else _as_bytes(frozenset(wanted))
+    found = _Found()
+    for start in _CELL_REF.finditer(data):
+        if every or start.group(1) in wanted_bytes:
+            cell = _PLAIN_CELL.match(data, start.start())
+            if cell is not None:
+                _keep(found, cell.group(1).decode("ascii"), cell.group(2), cell.group(3),
+                      cell.group(4) or b"", sheet, path, limits)
     return found
 
 
