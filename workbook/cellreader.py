@@ -563,19 +563,27 @@ def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
                       limits: ReadLimits) -> _Found:
     """The wanted cells of a sheet whose every cell names itself first (``<c r="C5"``), as
     every spreadsheet writes: one pattern of the wanted coordinates finds them, so the
-    cells not wanted are passed over by the regular-expression engine.  A cell inside a
-    cell (never written by a spreadsheet) sends the sheet to the search cell by cell,
-    which reads such a cell as it always did."""
+    cells not wanted are passed over by the regular-expression engine, and a plain
+    number (``<c r="C5" s="3" t="n"><v>1.5</v></c>``) is taken without more parsing.  A
+    cell inside a cell (never written by a spreadsheet) sends the sheet to the search
+    cell by cell, which reads such a cell as it always did."""
     if isinstance(wanted, _AllCells):
-        pattern = _PLAIN_CELL
+        pattern = _ANY_CELL_PATTERN
     elif len(wanted) <= _PATTERN_MAX_CELLS:
         pattern = _wanted_cells_pattern(frozenset(wanted))
     else:
         return _self_named_cells_by_search(data, wanted, sheet, path, limits)
     found = _Found()
+    longest = limits.max_string_chars
     for cell in pattern.finditer(data):
-        ref, attrs, empty, inner = cell.groups()
-        if inner is not None and b'<c r="' in inner:
+        ref, number, attrs, empty, inner = cell.groups()
+        if number is not None and len(number) <= longest:  # no more characters than bytes
+            coordinate = ref.decode("ascii")
+            found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace")))
+            continue
+        if number is not None:  # too long: the general path refuses it in its words
+            attrs, inner = b"", b"<v>" + number + b"</v>"
+        elif inner is not None and b'<c r="' in inner:
             return _self_named_cells_by_search(data, wanted, sheet, path, limits)
         _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
     return found
@@ -586,9 +594,19 @@ _PATTERN_MAX_CELLS = 4096
 by one pattern of their coordinates; more, by a set lookup per cell."""
 
 
+def _cell_pattern(coordinates: bytes) -> re.Pattern[bytes]:
+    """A cell at one of ``coordinates`` (a pattern): (coordinate, the text of a plain
+    number's ``<v>``, else attributes, '/' when empty, content)."""
+    return re.compile(rb'<c r="(' + coordinates + rb')"(?:(?: s="[0-9]+")?(?: t="n")?>'
+                      rb'<v>([^<&]*)</v></c>|([^>]*?)(?:(/)>|>(.*?)</c\s*>))', re.S)
+
+
+_ANY_CELL_PATTERN = _cell_pattern(rb"[A-Z]{1,3}[0-9]{1,7}")
+
+
 @functools.lru_cache(maxsize=64)
 def _wanted_cells_pattern(wanted: frozenset[str]) -> re.Pattern[bytes]:
-    """`_PLAIN_CELL` for these coordinates only (the same sheets recur in every file)."""
+    """`_cell_pattern` of these coordinates (the same sheets recur in every file)."""
     rows: dict[str, list[str]] = {}
     for ref in sorted(wanted):
         m = re.fullmatch(r"([A-Z]{1,3})([0-9]{1,7})", ref)
@@ -596,8 +614,7 @@ def _wanted_cells_pattern(wanted: frozenset[str]) -> re.Pattern[bytes]:
             rows.setdefault(m.group(1), []).append(m.group(2))
     alternatives = "|".join(f"{column}(?:{'|'.join(numbers)})"
                             for column, numbers in rows.items()) or "(?!)"
-    return re.compile(rb'<c r="(' + alternatives.encode("ascii") +
-                      rb')"([^>]*?)(?:(/)>|>(.*?)</c\s*>)', re.S)
+    return _cell_pattern(alternatives.encode("ascii"))
 
 
 def _self_named_cells_by_search(data: bytes, wanted: set[str], sheet: str, path: Path,
