@@ -16,7 +16,9 @@
    loading the N submissions, read-only (``read_only=True, data_only=True``: the
    cheapest openpyxl load, which parses no sheet) and fully (``data_only=True``).
 Targets: generation and verification each at most 10 s for 300 students; verification
-at most 0.3 times bare openpyxl's read-only load of the same files.
+at most 0.3 times bare openpyxl's read-only load of the same files.  The CPU time of one
+process is printed beside the wall times (per submission, and as a ratio to the
+read-only load's): on a machine shared with other work it is the figure that carries.
 """
 
 from __future__ import annotations
@@ -150,10 +152,11 @@ def main(argv: list[str] | None = None) -> int:
         bare_dir = tmp / "bare"
         bare_dir.mkdir()
         t_bare_write = bare_write(paths[0], bare_dir, n)
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         for p in paths:
             openpyxl.load_workbook(p, read_only=True, data_only=True).close()
         t_bare_read_only = time.perf_counter() - start
+        cpu_read_only = time.process_time() - cpu_start
         start = time.perf_counter()
         for p in paths:
             openpyxl.load_workbook(p, data_only=True)
@@ -179,6 +182,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  CPU time, one process        {cpu[True]:6.2f} s   without {cpu[False]:.2f} s, "
           f"ratio {cpu[True] / cpu[False]:.2f}, target {FOLLOW_RATIO:.1f}   "
           f"{'OK' if cpu[True] <= FOLLOW_RATIO * cpu[False] else 'OVER'}")
+    print(f"    per submission             {1000 * cpu[True] / n:6.2f} ms  without "
+          f"{1000 * cpu[False] / n:.2f} ms; the read-only load {1000 * cpu_read_only / n:.2f} ms "
+          f"(CPU ratio {cpu[True] / cpu_read_only:.2f})")
     print(f"  order-5 trendline in Swing 24: {fair}/{len(carried)} lose only the trendline "
           f"({100 - TRENDLINE_POINTS}/100); without follow-through {unfair:.2f}/100 on average")
     print(f"  bare openpyxl load data_only {t_bare_read:6.2f} s   (ratio "
