@@ -294,7 +294,10 @@ def _offsets(expectations: Sequence[Any], results: Sequence[Any]) -> dict[str, t
             else:
                 (r0, c0), (r1, c1) = coordinate_to_tuple(e.cell), coordinate_to_tuple(r.cell)
                 move = (r1 - r0, c1 - c0)
-            moves.setdefault(e.sheet, Counter())[move] += 1
+            counter = moves.get(e.sheet)
+            if counter is None:
+                counter = moves[e.sheet] = Counter()
+            counter[move] += 1
     return {sheet: counter.most_common(1)[0][0] for sheet, counter in moves.items()}
 
 
