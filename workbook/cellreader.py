@@ -334,7 +334,7 @@ class _SheetPart(_Handler):
 
     def __init__(self, path: Path, sheet: str, wanted: set[str], limits: ReadLimits) -> None:
         self.path, self.sheet, self.wanted, self.limits = path, sheet, wanted, limits
-        self.found: dict[str, tuple[str, str | None, bool]] = {}
+        self.found = _Found()
         self.count = 0
         self._row = 0
         self._col = 0
@@ -412,7 +412,7 @@ class _SheetPart(_Handler):
             self._phonetic -= 1
         elif local == "c":
             text = None if self._buf is None else "".join(self._buf)
-            self.found[self._cell] = (self._type, text, self._formula)
+            _record(self.found, self._cell, self._type, text, self._formula)
             self._cell = None
 
 
@@ -481,17 +481,57 @@ _PHONETIC = re.compile(rb"<" + _NS + rb"rPh\b.*?</" + _NS + rb"rPh\s*>", re.S)
 _UNUSUAL = re.compile(rb"<!\[CDATA\[|<!--|<\?(?!xml\s)")
 
 
+class _Found(dict):
+    """The wanted cells of a sheet, coordinate → `NamedCell`; ``shared`` holds the cells
+    that refer to a shared string, with the index text, until the strings are read."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.shared: list[tuple[NamedCell, str]] = []
+
+
+def _record(found: _Found, ref: str, kind: str, text: str | None, formula: bool) -> None:
+    """One wanted cell as a `NamedCell` (a shared string's value follows in
+    `_Package.read`)."""
+    if text is None:
+        cell = NamedCell(ref, None, "n", formula)
+    elif kind == "n":
+        cell = NamedCell(ref, _number(text), "n", formula)
+    elif kind == "s":
+        cell = NamedCell(ref, None, "s", formula)
+        found.shared.append((cell, text))
+    else:
+        value, data_type = _cell_value(kind, text, {})
+        cell = NamedCell(ref, value, data_type, formula)
+    found[ref] = cell
+
+
+# A cell element that does not begin with r="…" (no r, or another attribute first):
+# where none is, every cell names itself as spreadsheets write them.
+_NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[>/])')
+_KEEP_PART_BYTES = 2 * 1024 * 1024
+"""A checked sheet part up to this size is kept for a second read of its sheet."""
+_KEEP_TOTAL_BYTES = 8 * 1024 * 1024
+
+
 def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
-                wanted: set[str], limits: ReadLimits) -> dict[str, tuple[str, str | None, bool]]:
-    """The wanted cells of one sheet part: (type, text, has a formula) by coordinate.
+                wanted: set[str], limits: ReadLimits,
+                checked: dict[str, bytes] | None = None) -> _Found:
+    """The wanted cells of one sheet part, by coordinate.
 
     expat checks the whole part first (well-formed, no DTD), without a callback per
     element; the cells are then found in the checked bytes by their tags, which costs a
     fraction of a callback per element.  A part in another encoding than UTF-8 or with
     CDATA, comments or processing instructions goes through expat's callbacks
-    (`_SheetPart`) instead.
+    (`_SheetPart`) instead.  ``checked`` keeps the checked bytes of small parts (part →
+    bytes), so a second read of a sheet is not inflated and checked again.
     """
-    data = _stream(path, archive, part, None, limits, keep=True)
+    data = checked.get(part) if checked is not None else None
+    if data is None:
+        data = _stream(path, archive, part, None, limits, keep=True)
+        if checked is not None and len(data) <= _KEEP_PART_BYTES and \
+                sum(map(len, checked.values())) + len(data) <= _KEEP_TOTAL_BYTES:
+            checked[part] = data
     head = data[:200]
     utf8 = not head.startswith((b"\xff\xfe", b"\xfe\xff")) and (
         b"encoding" not in head.split(b"?>", 1)[0]
@@ -501,51 +541,122 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
         _stream(path, archive, part, scan, limits)
         return scan.found
     prefixed = b":c" in data  # elements with a namespace prefix (<x:c>): rare
-    count = len(_ANY_CELL.findall(data)) if prefixed else \
-        data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
+    self_named = not prefixed and _NOT_SELF_NAMED.search(data) is None
+    if self_named:
+        count = data.count(b'<c r="')
+    else:
+        count = len(_ANY_CELL.findall(data)) if prefixed else \
+            data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
     if count > limits.max_sheet_cells:
         _raise(InputLimitError, path,
                f"sheet {one_line(sheet)!r} holds more than {limits.max_sheet_cells} cells",
                "an exercise holds far fewer; delete what does not belong and save again")
-    found: dict[str, tuple[str, str | None, bool]] = {}
-    if not prefixed and count == data.count(b'<c r="'):
-        # Every cell names itself first, as every spreadsheet writes: one pattern finds
-        # them all, and only the wanted ones cost more than a set lookup.
-        every = isinstance(wanted, _AllCells)
-        wanted_bytes = frozenset() if every else _as_bytes(frozenset(wanted))
-        for start in _CELL_REF.finditer(data):
-            if every or start.group(1) in wanted_bytes:
-                cell = _PLAIN_CELL.match(data, start.start())
-                if cell is not None:
-                    _keep(found, cell.group(1).decode("ascii"), cell.group(2), cell.group(3),
-                          cell.group(4) or b"", sheet, path, limits)
-        return found
+    if self_named:
+        return _self_named_cells(data, wanted, sheet, path, limits)
+    found = _Found()
     for m, ref in _cells_in_order(data, wanted):
         _keep(found, ref, m.group(2), m.group(3), _content(data, m), sheet, path, limits)
     return found
 
 
-def _keep(found: dict[str, tuple[str, str | None, bool]], ref: str, attrs: bytes,
-          empty: bytes, inner: bytes, sheet: str, path: Path, limits: ReadLimits) -> None:
+def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
+                      limits: ReadLimits) -> _Found:
+    """The wanted cells of a sheet whose every cell names itself first (``<c r="C5"``), as
+    every spreadsheet writes: one pattern of the wanted coordinates finds them, so the
+    cells not wanted are passed over by the regular-expression engine, and a plain
+    number (``<c r="C5" s="3" t="n"><v>1.5</v></c>``) is taken without more parsing.  A
+    cell inside a cell (never written by a spreadsheet) sends the sheet to the search
+    cell by cell, which reads such a cell as it always did."""
+    if isinstance(wanted, _AllCells):
+        pattern = _ANY_CELL_PATTERN
+    elif len(wanted) <= _PATTERN_MAX_CELLS:
+        pattern = _wanted_cells_pattern(frozenset(wanted))
+    else:
+        return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+    found = _Found()
+    longest = limits.max_string_chars
+    for cell in pattern.finditer(data):
+        ref, number, attrs, empty, inner = cell.groups()
+        if number is not None and len(number) <= longest:  # no more characters than bytes
+            coordinate = ref.decode("ascii")
+            found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace")))
+            continue
+        if number is not None:  # too long: the general path refuses it in its words
+            attrs, inner = b"", b"<v>" + number + b"</v>"
+        elif inner is not None and b'<c r="' in inner:
+            return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+        _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
+    return found
+
+
+_PATTERN_MAX_CELLS = 4096
+"""Up to this many wanted cells of a sheet (an exercise wants a few hundred) are found
+by one pattern of their coordinates; more, by a set lookup per cell."""
+
+
+def _cell_pattern(coordinates: bytes) -> re.Pattern[bytes]:
+    """A cell at one of ``coordinates`` (a pattern): (coordinate, the text of a plain
+    number's ``<v>``, else attributes, '/' when empty, content)."""
+    return re.compile(rb'<c r="(' + coordinates + rb')"(?:(?: s="[0-9]+")?(?: t="n")?>'
+                      rb'<v>([^<&]*)</v></c>|([^>]*?)(?:(/)>|>(.*?)</c\s*>))', re.S)
+
+
+_ANY_CELL_PATTERN = _cell_pattern(rb"[A-Z]{1,3}[0-9]{1,7}")
+
+
+@functools.lru_cache(maxsize=64)
+def _wanted_cells_pattern(wanted: frozenset[str]) -> re.Pattern[bytes]:
+    """`_cell_pattern` of these coordinates (the same sheets recur in every file)."""
+    rows: dict[str, list[str]] = {}
+    for ref in sorted(wanted):
+        m = re.fullmatch(r"([A-Z]{1,3})([0-9]{1,7})", ref)
+        if m is not None:
+            rows.setdefault(m.group(1), []).append(m.group(2))
+    alternatives = "|".join(f"{column}(?:{'|'.join(numbers)})"
+                            for column, numbers in rows.items()) or "(?!)"
+    return _cell_pattern(alternatives.encode("ascii"))
+
+
+def _self_named_cells_by_search(data: bytes, wanted: set[str], sheet: str, path: Path,
+                                limits: ReadLimits) -> _Found:
+    """`_self_named_cells`, each cell matched in the whole part from its start tag."""
+    every = isinstance(wanted, _AllCells)
+    wanted_bytes = frozenset() if every else _as_bytes(frozenset(wanted))
+    found = _Found()
+    for start in _CELL_REF.finditer(data):
+        if every or start.group(1) in wanted_bytes:
+            cell = _PLAIN_CELL.match(data, start.start())
+            if cell is not None:
+                _keep(found, cell.group(1).decode("ascii"), cell.group(2), cell.group(3),
+                      cell.group(4) or b"", sheet, path, limits)
+    return found
+
+
+def _keep(found: _Found, ref: str, attrs: bytes, empty: bytes, inner: bytes, sheet: str,
+          path: Path, limits: ReadLimits) -> None:
     """Record one wanted cell: its type, its text (entities resolved), whether it holds
     a formula."""
     kind = _type_attr(attrs) if b"t" in attrs else "n"
     if empty:
-        found[ref] = (kind, None, False)
+        _record(found, ref, kind, None, False)
         return
     formula = b"<f" in inner or (b":f" in inner and _FORMULA.search(inner) is not None)
     raw = _inline_text(inner) if kind == "inlineStr" else _value_text(inner)
-    text = None
-    if raw is not None:
-        text = raw.decode("utf-8", "replace")
-        if "&" in text:
-            text = html.unescape(text)
-        if len(text) > limits.max_string_chars:
-            _raise(InputLimitError, path,
-                   f"cell {one_line(sheet)}!{ref} holds more than "
-                   f"{limits.max_string_chars} characters",
-                   "a cell of an exercise holds a number; delete the text and save again")
-    found[ref] = (kind, text, formula)
+    if raw is None:
+        _record(found, ref, kind, None, formula)
+        return
+    text = raw.decode("utf-8", "replace")
+    if "&" in text:
+        text = html.unescape(text)
+    if len(text) > limits.max_string_chars:
+        _raise(InputLimitError, path,
+               f"cell {one_line(sheet)}!{ref} holds more than "
+               f"{limits.max_string_chars} characters",
+               "a cell of an exercise holds a number; delete the text and save again")
+    if kind == "n":  # the common case, without a call more
+        found[ref] = NamedCell(ref, _number(text), "n", formula)
+    else:
+        _record(found, ref, kind, text, formula)
 
 
 def _type_attr(attrs: bytes) -> str:
@@ -719,17 +830,40 @@ class SubmissionCells:
     def cell(self, sheet: str, coordinate: str) -> NamedCell:
         """The cell at ``coordinate`` (``"C5"``); an empty one when the file has none.
 
-        A cell no name read covers (one a grader follows a formula to) is read with the
-        rest of its sheet, once, within the sheet's cell limit."""
+        A cell not read yet (one a grader follows a formula to) is read with the defined
+        name that covers it, when one not read yet does (the given ψ of a swing), else
+        with the rest of its sheet, once, within the sheet's cell limit."""
         found = self._cells.get(sheet, {}).get(coordinate)
         if found is None and self._reader is not None and sheet not in self._whole \
                 and sheet in self.sheetnames \
                 and coordinate not in self._read.get(sheet, ()):
-            self._whole.add(sheet)
-            for part_sheet, cells in self._reader.read({sheet: ALL_CELLS}).items():
-                self._cells.setdefault(part_sheet, {}).update(cells)
+            name = self._unread_name_covering(sheet, coordinate)
+            if name is not None:
+                self.named_cells(name)
+            else:
+                self._whole.add(sheet)
+                for part_sheet, cells in self._reader.read({sheet: ALL_CELLS}).items():
+                    self._cells.setdefault(part_sheet, {}).update(cells)
             found = self._cells.get(sheet, {}).get(coordinate)
         return found if found is not None else NamedCell(coordinate)
+
+    def _unread_name_covering(self, sheet: str, coordinate: str) -> str | None:
+        """A defined name not read yet, within the name limit, whose cells include this
+        one; None when there is none."""
+        position = cell_position(coordinate)
+        if position is None:
+            return None
+        row, col = position
+        for name, candidates in self._names.items():
+            if name in self._loaded:
+                continue
+            chosen = _chosen(candidates)
+            if chosen.areas is None or chosen.size > self.limits.max_name_cells:
+                continue
+            for area_sheet, (r1, c1, r2, c2) in chosen.areas:
+                if area_sheet == sheet and r1 <= row <= r2 and c1 <= col <= c2:
+                    return name
+        return None
 
     def __getitem__(self, sheet: str) -> _SheetView:
         if sheet not in self.sheetnames:
@@ -748,7 +882,7 @@ class SubmissionCells:
         candidates = self._names.get(name)
         if not candidates:
             return None
-        chosen = next((n for n in candidates if n.sheet_scope is None), candidates[0])
+        chosen = _chosen(candidates)
         if chosen.areas is None:
             return None
         if chosen.size > self.limits.max_name_cells:
@@ -767,9 +901,22 @@ class SubmissionCells:
         for sheet, area in chosen.areas:
             if sheet not in self.sheetnames:
                 return None
+            known = self._cells.get(sheet, {})
             for coordinate in area_coordinates(area):
-                out.append((sheet, coordinate, self.cell(sheet, coordinate)))
+                found = known.get(coordinate)
+                if found is None:  # empty, or to be read with its sheet
+                    found = self.cell(sheet, coordinate)
+                    known = self._cells.get(sheet, {})
+                out.append((sheet, coordinate, found))
         return out or None
+
+
+def _chosen(candidates: list[_Name]) -> _Name:
+    """Of the names of one text, the workbook-scope one, else the first."""
+    for candidate in candidates:
+        if candidate.sheet_scope is None:
+            return candidate
+    return candidates[0]
 
 
 @dataclass(frozen=True)
@@ -857,6 +1004,7 @@ class _Package:
         self.path, self.limits, self.formulas = path, limits, formulas
         self.archive = archive
         self.members = set(self.archive.namelist())
+        self.checked: dict[str, bytes] = {}
         book = _WorkbookPart(path, limits)
         _stream(path, self.archive, workbook_part, book, limits)
         rels = _Relationships()
@@ -882,25 +1030,26 @@ class _Package:
 
     def read(self, wanted: dict[str, set[str]]) -> dict[str, dict[str, NamedCell]]:
         """The wanted cells (sheet → coordinates), each sheet part parsed once."""
-        raw = {sheet: _scan_sheet(self.path, self.archive, self.sheet_parts[sheet], sheet,
-                                  coordinates, self.limits)
-               for sheet, coordinates in wanted.items() if sheet in self.sheet_parts}
-        indices = {int(t.strip()) for found in raw.values() for kind, t, _ in found.values()
-                   if kind == "s" and t is not None and t.strip().isdigit()
-                   and len(t.strip()) <= 9}
-        strings: dict[int, str] = {}
-        if indices and self.shared in self.members:
-            scan = _SharedStrings(self.path, indices, self.limits)
-            _stream(self.path, self.archive, self.shared, scan, self.limits)
-            strings = scan.texts
-        cells: dict[str, dict[str, NamedCell]] = {}
-        for sheet, found in raw.items():
-            out = cells[sheet] = {}
-            for coordinate, (kind, text, formula) in found.items():
-                value, data_type = _cell_value(kind, text, strings)
-                if self.formulas and formula:
-                    value, data_type = "=", "f"
-                out[coordinate] = NamedCell(coordinate, value, data_type, formula)
+        cells: dict[str, dict[str, NamedCell]] = {
+            sheet: _scan_sheet(self.path, self.archive, self.sheet_parts[sheet], sheet,
+                               coordinates, self.limits, self.checked)
+            for sheet, coordinates in wanted.items() if sheet in self.sheet_parts}
+        shared = [item for found in cells.values() for item in found.shared]  # type: ignore[attr-defined]
+        if shared:
+            indices = {int(t.strip()) for _, t in shared
+                       if t.strip().isdigit() and len(t.strip()) <= 9}
+            strings: dict[int, str] = {}
+            if indices and self.shared in self.members:
+                scan = _SharedStrings(self.path, indices, self.limits)
+                _stream(self.path, self.archive, self.shared, scan, self.limits)
+                strings = scan.texts
+            for cell, text in shared:
+                cell.value, cell.data_type = _cell_value("s", text, strings)
+        if self.formulas:
+            for found in cells.values():
+                for cell in found.values():
+                    if cell.formula:
+                        cell.value, cell.data_type = "=", "f"
         return cells
 
 
