@@ -9,6 +9,7 @@ such as ``#DIV/0!`` (the reason says which).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -102,6 +103,7 @@ def quantity_kind(name: str, quantity: str) -> str:
     return found.kind if found else "other"
 
 
+@functools.lru_cache(maxsize=8192)  # a pure function, asked once per graded cell of every file
 def tolerance_for(name: str, index: int = 0, quantity: str = "") -> Tolerance:
     """The tolerance of one answer, by the kind of its quantity (`quantity_of`).  A
     coefficient at ``index`` gets an absolute floor of 1e-6° over the largest value its
