@@ -40,7 +40,7 @@ from .correction import wrap_180
 from .errors import InputError
 from .field import earth_field_vector
 
-__all__ = ["TurnReading", "turn_reading", "turn_error_deg", "MAX_BANK_DEG", "EXAMPLE_BANK_DEG",
+__all__ = ["TurnReading", "turn_reading", "turn_table", "turn_error_deg", "MAX_BANK_DEG", "EXAMPLE_BANK_DEG",
            "UNDEFINED_CLEARANCE_DEG", "clear_of_undefined_heading"]
 
 MAX_BANK_DEG = 80.0
@@ -153,8 +153,38 @@ def turn_reading(bank_deg: float, heading_deg: float, inclination_deg: float,
                        reading, float(wrap_180(reading - psi)))
 
 
+def turn_table(bank_deg: float, headings_deg, inclination_deg: float, total: float = 1.0,
+               g: float = attitude.STANDARD_GRAVITY) -> tuple[np.ndarray, np.ndarray]:
+    """The reading and the error of `turn_reading` at each heading of ``headings_deg``.
+
+    What does not depend on the heading (the accelerations, the DDU's attitude, its
+    levelling matrix, the earth field) is worked once; each heading then goes through
+    the very operations `turn_reading` applies, so the numbers are the same to the bit.
+
+    Returns
+    -------
+    (readings, errors) : two numpy.ndarray like ``headings_deg`` flattened, degrees
+    """
+    bank = _bank(bank_deg)
+    headings = finite_array("headings", headings_deg).ravel()
+    incl = finite_scalar("inclination", inclination_deg)
+    gravity = finite_scalar("g", g)
+    level = np.array([0.0, -gravity * math.tan(math.radians(bank)), gravity])
+    body_from_level = attitude.earth2body_matrix(0.0, bank)
+    acceleration = body_from_level @ level
+    pitch = attitude.pitch_deg(float(acceleration[0]), gravity)
+    roll = attitude.roll_deg(float(acceleration[0]), float(acceleration[1]), gravity)
+    levelling = attitude.body2earth_matrix(pitch, roll)  # heading.levelled_field's C
+    field = earth_field_vector(total, incl)
+    readings, errors = [], []
+    for psi in headings.tolist():
+        b_body = body_from_level @ attitude.heading_matrix(psi) @ field
+        reading = heading.heading_from_levelled_deg(levelling @ b_body)
+        readings.append(reading)
+        errors.append(float(wrap_180(reading - psi)))
+    return np.array(readings), np.array(errors)
+
+
 def turn_error_deg(bank_deg: float, headings_deg, inclination_deg: float) -> np.ndarray:
     """reading − ψ in [−180, 180) of `turn_reading` at each heading of ``headings_deg``."""
-    headings = finite_array("headings", headings_deg).ravel()
-    return np.array([turn_reading(bank_deg, float(psi), inclination_deg).error_deg
-                     for psi in headings])
+    return turn_table(bank_deg, headings_deg, inclination_deg)[1]

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from compass.errors import InputError
-from compass.turn import turn_error_deg, turn_reading
+from compass.turn import turn_error_deg, turn_reading, turn_table
 
 G = 9.80665
 ANGLE_TOL_DEG = 1e-9  # two exact computations of the same geometry
@@ -109,3 +109,15 @@ def test_a_class_drawing_inclinations_near_60_builds_every_turn_heading():
         incl = draw_variant(template, 5, str(sid)).scenario.field.inclination_deg
         assert abs(incl - 60.0) >= 1.0 - 1e-12, incl
         turn_reading(30.0, 90.0, incl)  # defined: no ZeroHorizontalFieldError
+
+
+@pytest.mark.parametrize("bank", [-45.0, 0.0, 30.0, 60.0])
+@pytest.mark.parametrize("inclination", [-70.0, 0.0, 48.3, 65.7, 80.0])
+def test_the_table_is_turn_reading_at_every_heading_to_the_bit(bank, inclination):
+    # The independent source is the scalar function itself: the workbook's Turn table
+    # and its cached values must not depend on which of the two computed them.
+    headings = np.arange(0, 375, 15)
+    readings, errors = turn_table(bank, headings, inclination, total=1.7, g=9.81)
+    for psi, reading, error in zip(headings, readings, errors, strict=True):
+        one = turn_reading(bank, float(psi), inclination, total=1.7, g=9.81)
+        assert (reading, error) == (one.reading_deg, one.error_deg)

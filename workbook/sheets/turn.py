@@ -10,13 +10,15 @@ jakékoli zatáčce", erratum ``text-4.2.4-any-turn``).
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
-from compass.turn import EXAMPLE_BANK_DEG, turn_reading
+from compass.turn import EXAMPLE_BANK_DEG, turn_reading, turn_table
 
 from .. import styles
 from ..layout import BuildContext
-from .charts import CHART_ROWS, _chart, _series
+from .charts import CHART_ROWS, _chart, _made_once, _series
 
 __all__ = ["build_turn", "TURN_BANK_DEG", "TURN_HEADING_DEG", "TABLE_STEP_DEG"]
 
@@ -55,6 +57,14 @@ def _reading(hx: str, hy: str) -> str:
 
 def _error(reading: str, psi: str) -> str:
     return f"=MOD({reading}-{psi}+180,360)-180"
+
+
+@cache
+def _table_formulas(r: int) -> tuple[str, str]:
+    """The reading and the error formulas of the table's row ``r`` (the same in every build)."""
+    b_row = tuple(f"({f[1:]})" for f in _body_field(f"$A{r}"))
+    hx, hy, _ = (f"({f[1:]})" for f in _levelled(b_row, "turn_pitch", "turn_roll"))
+    return _reading(hx, hy), _error(f"B{r}", f"$A{r}")
 
 
 def build_turn(ctx: BuildContext) -> None:
@@ -133,15 +143,14 @@ def build_turn(ctx: BuildContext) -> None:
     sh.header(row, 1, ["ψ [°]", ctx.t("turn.col_reading"), ctx.t("turn.col_error")])
     first = row + 1
     headings = np.arange(0, 360 + TABLE_STEP_DEG, TABLE_STEP_DEG)
+    readings, errors = turn_table(TURN_BANK_DEG, headings, incl, g=g)
     for i, psi in enumerate(headings):
         r = first + i
-        result = turn_reading(TURN_BANK_DEG, float(psi), incl, g=g)
         sh.value(f"A{r}", int(psi), styles.GIVEN, "int")
-        b_row = tuple(f"({f[1:]})" for f in _body_field(f"$A{r}"))
-        hx, hy, _ = (f"({f[1:]})" for f in _levelled(b_row, "turn_pitch", "turn_roll"))
-        sh.formula(f"B{r}", _reading(hx, hy), result.reading_deg, quantity="heading",
+        reading, error = _table_formulas(r)
+        sh.formula(f"B{r}", reading, float(readings[i]), quantity="heading",
                    equation="4.6–4.7", name="turn_table_reading", index=i, kind="deg")
-        sh.formula(f"C{r}", _error(f"B{r}", f"$A{r}"), result.error_deg, quantity="deviation",
+        sh.formula(f"C{r}", error, float(errors[i]), quantity="deviation",
                    name="turn_table_error", index=i, kind="deg")
     last = first + len(headings) - 1
     for name, col in (("turn_table_psi", "A"), ("turn_table_reading", "B"),
@@ -152,12 +161,18 @@ def build_turn(ctx: BuildContext) -> None:
     sh.merge(f"A{note}:F{note + 1}")
     ws.row_dimensions[note].height = 30
 
-    chart = _chart(ctx.t("turn.chart"), ctx.t("turn.chart_x"), ctx.t("turn.col_error"), 18.5, 10.5)
-    chart.y_axis.scaling.min, chart.y_axis.scaling.max = -180, 180
-    chart.y_axis.majorUnit = 45
-    chart.y_axis.number_format = "0"
-    chart.series.append(_series(ctx, ws, 3, first, last, ctx.t("turn.col_error"), "C00000", line=True))
+    def make():
+        chart = _chart(ctx.t("turn.chart"), ctx.t("turn.chart_x"), ctx.t("turn.col_error"),
+                       18.5, 10.5)
+        chart.y_axis.scaling.min, chart.y_axis.scaling.max = -180, 180
+        chart.y_axis.majorUnit = 45
+        chart.y_axis.number_format = "0"
+        chart.series.append(_series(ctx, ws, 3, first, last, ctx.t("turn.col_error"), "C00000",
+                                    line=True))
+        return chart
+
     chart_row = note + 3
-    ws.add_chart(chart, f"A{chart_row}")
+    ws.add_chart(_made_once(ctx, ("turn", ctx.lang, ws.title, first, last), make),
+                 f"A{chart_row}")
     sh.widths({"A": 48, "B": 16, "C": 14, "D": 4, "E": 30, "F": 16})
     sh.page(f"A1:F{chart_row + CHART_ROWS}", landscape=False)
