@@ -60,6 +60,9 @@ _coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
 """'B7' → (7, 2), remembered: the builders address the same cells for every student."""
 
 
+_FLOATS = (float, np.floating)
+
+
 def _quoted(title: str) -> str:
     return "'" + title.replace("'", "''") + "'"
 
@@ -140,6 +143,7 @@ class Sheet:
     def __init__(self, ctx: BuildContext, ws: Worksheet) -> None:
         self.ctx = ctx
         self.ws = ws
+        self._cell = ws.cell  # a builder asks for thousands of cells
 
     @property
     def title(self) -> str:
@@ -147,7 +151,7 @@ class Sheet:
 
     def cell(self, ref: str):
         """The cell at ``ref`` ('B7'), by row and column (cheaper than ``ws[ref]``)."""
-        return self.ws.cell(*_coordinates(ref))
+        return self._cell(*_coordinates(ref))
 
     # -- plain cells -------------------------------------------------------------------
     def text(self, ref: str, text: str, style: str | None = None):
@@ -164,7 +168,7 @@ class Sheet:
 
     def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
         cell = self.cell(ref)
-        cell.value = float(value) if isinstance(value, float | np.floating) else value
+        cell.value = float(value) if isinstance(value, _FLOATS) else value
         self.ctx.style(cell, style, styles.FORMATS[kind])
         return cell
 
@@ -191,32 +195,41 @@ class Sheet:
         a cross-reference) keeps its formula.  ``quantity`` is one of
         `workbook.quantities.QUANTITIES`.
         """
-        entry = self._entry(ref, name, index, formula, expected, quantity, equation, role)
-        self.ctx.ledger.add(entry)
+        ctx = self.ctx
+        title = self.ws.title
+        entry = self._entry(ref, name, index, formula, expected, quantity, equation, role, title)
+        ctx.ledger.add(entry)
         if role == GIVEN and name:
-            self.ctx.ledger.declare_given(name)
-        cell = self.cell(ref)
-        if self.ctx.exercise and role == ANSWER:
+            ctx.ledger.declare_given(name)
+        cell = self._cell(*_coordinates(ref))
+        exercise = ctx.mode == "exercise"
+        if exercise and role == ANSWER:
             style = styles.ANSWER
-        elif self.ctx.exercise and role == GIVEN:
+        elif exercise and role == GIVEN:
             cell.value = entry.expected
             style = styles.GIVEN
         else:
             cell.value = formula
-            self.cache(ref, entry.expected)
+            cached = ctx.cached.get(title)
+            if cached is None:
+                cached = ctx.cached[title] = {}
+            cached[ref] = entry.expected
             style = styles.GIVEN if role == GIVEN else styles.FORMULA
-        self.ctx.style(cell, style, styles.FORMATS[kind])
+        ctx.style(cell, style, styles.FORMATS[kind])
         return entry
 
     def _entry(self, ref: str, name: str, index: int, formula: str, expected,
-               quantity: str, equation: str, role: str) -> LedgerEntry:
-        """The ledger entry of one cell, its role and quantity checked."""
+               quantity: str, equation: str, role: str, title: str) -> LedgerEntry:
+        """The ledger entry of one cell (on the sheet ``title``), its role and quantity
+        checked."""
         if role not in ROLES:
-            raise ValueError(f"{self.title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
+            raise ValueError(f"{title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
         if quantity not in QUANTITIES:
             quantity_named(quantity)  # raises, naming the closed set
-        return LedgerEntry(self.title, ref, name, index, formula, _plain(expected), quantity,
-                           equation, role == ANSWER)
+        if type(expected) is not float:
+            expected = _plain(expected)
+        return LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
+                           role == ANSWER)
 
     def cache(self, ref: str, value: object) -> None:
         """Record ``value`` as the cached value of the formula at ``ref``."""
@@ -245,7 +258,7 @@ class Sheet:
             for c in range(cols):
                 address = cell_ref(min_col + c, min_row + r)
                 entry = self._entry(address, name, first_index + r * cols + c, formula,
-                                    float(values[r, c]), quantity, equation, role)
+                                    float(values[r, c]), quantity, equation, role, self.title)
                 self.ctx.ledger.add(entry)
                 entries.append(entry)
                 if written:

@@ -51,6 +51,16 @@ class LedgerEntry:
     equation: str = ""
     answer: bool = True
 
+    def __init__(self, sheet: str, cell: str, name: str, index: int, formula: str,
+                 expected: float | str, quantity: str, equation: str = "",
+                 answer: bool = True) -> None:
+        # The generated frozen __init__ sets each field through object.__setattr__; a
+        # workbook makes over a thousand entries, so they are stored directly.
+        fields = self.__dict__
+        fields["sheet"], fields["cell"], fields["name"], fields["index"] = sheet, cell, name, index
+        fields["formula"], fields["expected"], fields["quantity"] = formula, expected, quantity
+        fields["equation"], fields["answer"] = equation, answer
+
 
 def values_agree(found: object, expected: float | str,
                  rel_tol: float = ENGINE_REL_TOL, abs_tol: float = ENGINE_ABS_TOL) -> bool:
@@ -84,7 +94,8 @@ class Ledger:
         self._entries.append(entry)
         self._by_cell[key] = entry
         self._groups = self._by_name = None
-        self._reads.clear()
+        if self._reads:
+            self._reads.clear()
         return entry
 
     def __iter__(self) -> Iterator[LedgerEntry]:

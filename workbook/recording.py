@@ -124,15 +124,16 @@ class CellRecord:
     """One cell as the builders wrote it: value, data type, style, number format, and any
     other attribute set on it (an alignment)."""
 
-    _KNOWN = frozenset(("_value", "data_type", "style", "number_format", "quotePrefix", "_book"))
+    _KNOWN = frozenset(("_value", "data_type", "style", "number_format", "quotePrefix"))
 
-    def __init__(self, book: RecordingWorkbook) -> None:
+    # A record refers to no workbook or sheet: a recording holds no reference cycle, so it
+    # is freed as soon as it is no longer used, without the cyclic garbage collector.
+    def __init__(self) -> None:
         self._value = None
         self.data_type = "n"
         self.style = "Normal"
         self.number_format = "General"
         self.quotePrefix = False
-        self._book = book
 
     @property
     def value(self) -> object:
@@ -167,7 +168,7 @@ class CellRecord:
         # is answered by a real cell in the same named style and number format.
         if name.startswith("__"):
             raise AttributeError(name)
-        return getattr(self._book.style_probe(self.style, self.number_format), name)
+        return getattr(RecordingWorkbook.style_probe(self.style, self.number_format), name)
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
@@ -184,7 +185,6 @@ class RecordingWorksheet(_Probe):
 
     def __init__(self, book: RecordingWorkbook, title: str) -> None:
         super().__init__(book.log, f"sheet{len(book.worksheets)}")
-        object.__setattr__(self, "_book", book)
         object.__setattr__(self, "_title", title)
         object.__setattr__(self, "cells", {})
         object.__setattr__(self, "charts", [])
@@ -206,7 +206,7 @@ class RecordingWorksheet(_Probe):
     def cell(self, row: int, column: int) -> CellRecord:
         record = self.cells.get((row, column))
         if record is None:
-            record = self.cells[(row, column)] = CellRecord(object.__getattribute__(self, "_book"))
+            record = self.cells[(row, column)] = CellRecord()
         return record
 
     def __getitem__(self, ref: str) -> CellRecord:
