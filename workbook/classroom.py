@@ -19,6 +19,8 @@ file under an exercise's name (a collected submission).
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import hashlib
 import io
 import json
@@ -338,7 +340,8 @@ def make_class(
     stamp = _first_exercise(class_template, class_seed, students[0], lang) \
         if students and build is None and write is None else None
     try:
-        with process_map(_make_one, jobs, workers, shared=(class_template, stamp)) as outcomes, \
+        with _long_lived_frozen(), \
+                process_map(_make_one, jobs, workers, shared=(class_template, stamp)) as outcomes, \
                 Progress(len(students), "students", quiet=quiet) as bar:
             for job, outcome in zip(jobs, outcomes, strict=True):
                 student, path, variant = job.student, job.path, outcome.variant
@@ -419,6 +422,23 @@ class _StudentEntries:
             handle.write(f"{chr(10) + ' ' if self.count else ''}]{tail}".encode())
         compressed.release()
         return path
+
+
+@contextlib.contextmanager
+def _long_lived_frozen():
+    """Exempt what exists now (modules, the first exercise's stamp) from garbage collection
+    while the class is made, here and in the workers forked meanwhile, and collect the
+    young objects less often: a student's build makes tens of thousands of objects that
+    live until its file is written and hold no cycle (`workbook.recording`), which each
+    collection would otherwise walk again, with the whole heap at every full one."""
+    thresholds = gc.get_threshold()
+    gc.freeze()
+    gc.set_threshold(10_000, *thresholds[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*thresholds)
+        gc.unfreeze()
 
 
 def _identity(student: Student, variant: Variant, class_seed: int) -> dict[str, str]:
