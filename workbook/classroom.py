@@ -337,18 +337,20 @@ def make_class(
     fingerprint_names: list[str] = []
     from . import build as _warm  # noqa: F401  (imported before the workers fork: they start warm)
 
-    stamp = _first_exercise(class_template, class_seed, students[0], lang) \
-        if students and build is None and write is None else None
+    stamp, layout = _first_exercise(class_template, class_seed, students[0], lang) \
+        if students and build is None and write is None else (None, None)
     try:
         with _long_lived_frozen(), \
-                process_map(_make_one, jobs, workers, shared=(class_template, stamp)) as outcomes, \
+                process_map(_make_one, jobs, workers,
+                            shared=(class_template, stamp, layout)) as outcomes, \
                 Progress(len(students), "students", quiet=quiet) as bar:
             for job, outcome in zip(jobs, outcomes, strict=True):
                 student, path, variant = job.student, job.path, outcome.variant
                 expected = outcome.expected
+                own = layout if outcome.schema is None else outcome.schema
                 if schema is None:
-                    schema, fingerprint_names = outcome.schema, outcome.fingerprint_names
-                elif outcome.schema != schema:
+                    schema, fingerprint_names = own, outcome.fingerprint_names
+                elif own != schema:
                     raise WorkbookError(f"{path.name}: its layout differs from the first student's; "
                                         "every variant of a class must share one layout")
                 member = ClassMember(student, variant, path)
@@ -447,9 +449,10 @@ def _identity(student: Student, variant: Variant, class_seed: int) -> dict[str, 
 
 
 def _first_exercise(class_template: ClassTemplate, class_seed: int, student: Student,
-                    lang: str):
+                    lang: str) -> tuple:
     """The class's first exercise, written once by openpyxl, for the others to be stamped
-    from (`workbook.stamp`); None when its own cells cannot be reproduced by stamping."""
+    from (`workbook.stamp`; None when its own cells cannot be reproduced by stamping),
+    and its answer schema (`answer_schema`)."""
     from .stamp import ExerciseStamp
 
     variant = draw_variant(class_template, class_seed, student.id)
@@ -457,7 +460,7 @@ def _first_exercise(class_template: ClassTemplate, class_seed: int, student: Stu
     first = _default_build(variant, identity, lang)
     stamp = ExerciseStamp(first.workbook, first.cached,
                           _default_build(variant, identity, lang, record=True).workbook)
-    return stamp if stamp.usable else None
+    return (stamp if stamp.usable else None), answer_schema(first.ledger)
 
 
 @dataclass(frozen=True)
@@ -478,7 +481,8 @@ class _Outcome:
     """What one exercise contributes to the answer key and the manifest."""
 
     variant: Variant
-    schema: list[dict]
+    schema: list[dict] | None
+    """None when it is the first exercise's (most of the class: not sent back again)."""
     expected: dict[str, list]
     fingerprint: str
     fingerprint_names: list[str]
@@ -487,7 +491,7 @@ class _Outcome:
 
 def _make_one(job: _Job, shared: tuple) -> _Outcome:
     """Build and write one student's exercise (runs in a worker process when parallel)."""
-    class_template, stamp = shared
+    class_template, stamp, layout = shared
     variant = draw_variant(class_template, job.class_seed, job.student.id)
     identity = _identity(job.student, variant, job.class_seed)
     if stamp is not None:
@@ -498,8 +502,9 @@ def _make_one(job: _Job, shared: tuple) -> _Outcome:
         # Read back as written: --force later replaces only files still exactly these bytes.
         sha256 = _sha256(job.path)
     schema = answer_schema(built.ledger)
-    return _Outcome(variant, schema, expected_answers(built.ledger, schema),
-                    _fingerprint(built), _fingerprint_names(built), sha256)
+    return _Outcome(variant, None if schema == layout else schema,
+                    expected_answers(built.ledger, schema), _fingerprint(built),
+                    _fingerprint_names(built), sha256)
 
 
 def _stamp_one(stamp, variant: Variant, identity: dict[str, str], lang: str, path: Path,
