@@ -27,6 +27,7 @@ import io
 import re
 import zipfile
 from dataclasses import dataclass
+from operator import attrgetter
 from typing import NamedTuple
 
 from openpyxl.compat import safe_string
@@ -34,7 +35,7 @@ from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
 from .cached import CachedValues, cached_cell, cached_form
-from .recording import RecordingWorkbook, same_value
+from .recording import CellRecord, RecordingWorkbook, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
     _FixedTimeZip,
     clean_properties,
@@ -110,6 +111,25 @@ class _Sheet:
     keys: list[tuple[int, int]]
     signatures: list[tuple]
     cells: list[_Cell]
+    looks: list[tuple]
+    """`_LOOK` of each cell: its signature, when no cell has another attribute set."""
+    plain: bool
+    """Whether no cell has another attribute set (`CellRecord.signature`'s ``extra``)."""
+    values: list
+    cached: dict[str, object]
+    """Address → its formula's cached value."""
+    index: dict[str, int]
+    """Address → the cell's position in `cells`."""
+
+
+_LOOK = attrgetter("data_type", "style", "number_format", "quotePrefix")
+_VALUE = attrgetter("_value")
+_PLAIN_SIZE = len(CellRecord._KNOWN)  # noqa: SLF001
+"""The attributes of a record with nothing else set."""
+
+
+def _is_plain(records: list) -> bool:
+    return set(map(len, map(vars, records))) <= {_PLAIN_SIZE}
 
 
 def _address(key: tuple[int, int]) -> str:
@@ -211,8 +231,12 @@ class ExerciseStamp:
             formula = (form[0], done[:done.rindex(b"<v>") + 3]) \
                 if form is not None and done != element and done.endswith(_VALUE_END) else None
             cells.append(_Cell(value, own_cached, address, element, span, formula))
+        records = list(ws.cells.values())
         return _Sheet(ws.title, part, finished, list(ws.cells),
-                      [cell.signature() for cell in ws.cells.values()], cells)
+                      [record.signature() for record in records], cells,
+                      list(map(_LOOK, records)), _is_plain(records), list(map(_VALUE, records)),
+                      {cell.address: cell.cached for cell in cells if cell.cached is not None},
+                      {cell.address: i for i, cell in enumerate(cells)})
 
     def stamp(self, recording: RecordingWorkbook, cached: CachedValues | None) -> bytes | None:
         """The bytes of the workbook ``recording`` describes with the cached values
@@ -224,18 +248,38 @@ class ExerciseStamp:
         parts: dict[str, bytes] = {}
         for ws, sheet in zip(recording.worksheets, self._sheets, strict=True):
             records = list(ws.cells.values())
-            if ws.title != sheet.title or list(ws.cells) != sheet.keys \
-                    or [record.signature() for record in records] != sheet.signatures:
+            if ws.title != sheet.title or list(ws.cells) != sheet.keys:
+                return None
+            # The signatures compared at C speed when no cell has another attribute
+            # (then a cell's value turning empty or filled is refused below), else exactly.
+            looks_alike = sheet.plain and list(map(_LOOK, records)) == sheet.looks \
+                and _is_plain(records)
+            if not looks_alike \
+                    and [record.signature() for record in records] != sheet.signatures:
                 return None
             values = (cached or {}).get(ws.title) or {}
+            now_values = list(map(_VALUE, records))
+            # Which cells may differ: a value that is not the same object and does not
+            # compare equal (then `same_value` decides), or a cached value that differs.
+            changed = {i for i, (a, b) in enumerate(zip(now_values, sheet.values, strict=True))
+                       if a is not b and (a != b or not same_value(a, b))}
+            index = sheet.index
+            for address in values.keys() | sheet.cached.keys():
+                now_cached, before_cached = values.get(address), sheet.cached.get(address)
+                if now_cached is not before_cached and address in index \
+                        and not same_value(now_cached, before_cached):
+                    changed.add(index[address])
             edits = []
-            for record, (before, before_cached, address, raw, span, formula) in zip(
-                    records, sheet.cells, strict=True):
+            for i in changed:
+                record = records[i]
+                before, before_cached, address, raw, span, formula = sheet.cells[i]
                 now_cached = values.get(address)
-                value = record.value
+                value = now_values[i]
                 same = value is before or same_value(value, before)
                 if same and (now_cached is before_cached or same_value(now_cached, before_cached)):
                     continue
+                if looks_alike and (value is None) != (before is None):
+                    return None  # the signature's data type, which an empty cell has not
                 form = None if formula is None or now_cached is None or not same \
                     else cached_form(now_cached)
                 if form is not None and form[0] == formula[0]:  # only the cached text changes

@@ -81,6 +81,33 @@ def test_another_layout_is_not_stamped(template):
     assert stamp.stamp(english.workbook, english.cached) is None
 
 
+def test_a_cell_that_differs_in_more_than_its_value_is_not_stamped(template):
+    # The stamp compares the cells' looks in bulk: each way a cell can differ apart from
+    # its value must still send the student to the direct path.
+    first = _exercise(template, 7, "100", "A", "en")
+    stamp = ExerciseStamp(first.workbook, first.cached,
+                          _exercise(template, 7, "100", "A", "en", record=True).workbook)
+    same = _exercise(template, 7, "104", "E", "en", record=True)
+    assert stamp.stamp(same.workbook, same.cached) is not None
+
+    def numbers(ws):
+        return [c for c in ws.cells.values() if type(c.value) is float and c.data_type == "n"]
+
+    def emptied(cell):
+        cell.value = None  # the same look (type "n"), but an empty cell writes no <v>
+
+    def restyled(cell):
+        cell.number_format = "0.000000"
+
+    def aligned(cell):
+        cell.alignment = "centre"  # another attribute set on the cell
+
+    for change in (emptied, restyled, aligned):
+        other = _exercise(template, 7, "104", "E", "en", record=True)
+        change(numbers(other.workbook.worksheets[1])[0])
+        assert stamp.stamp(other.workbook, other.cached) is None, change.__name__
+
+
 def test_a_first_exercise_that_cannot_be_reproduced_is_refused(template):
     recording = _exercise(template, 7, "100", "A", "en", record=True).workbook
     other = _exercise(template, 7, "100", "B", "en")
