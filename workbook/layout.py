@@ -155,7 +155,7 @@ class Sheet:
 
     # -- plain cells -------------------------------------------------------------------
     def text(self, ref: str, text: str, style: str | None = None):
-        cell = write_text(self.cell(ref), text)
+        cell = write_text(self._cell(*_coordinates(ref)), text)
         if style:
             quote = cell.quotePrefix
             self.ctx.style(cell, style)

@@ -185,17 +185,13 @@ class RecordingWorksheet(_Probe):
 
     def __init__(self, book: RecordingWorkbook, title: str) -> None:
         super().__init__(book.log, f"sheet{len(book.worksheets)}")
-        object.__setattr__(self, "_title", title)
+        object.__setattr__(self, "title", title)  # a plain attribute: read for every cell
         object.__setattr__(self, "cells", {})
         object.__setattr__(self, "charts", [])
 
-    @property
-    def title(self) -> str:
-        return object.__getattribute__(self, "_title")
-
     def __setattr__(self, name: str, value: object) -> None:
         if name == "title":
-            object.__setattr__(self, "_title", value)
+            object.__setattr__(self, "title", value)
         else:
             super().__setattr__(name, value)
 
