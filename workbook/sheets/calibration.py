@@ -20,6 +20,7 @@ leaves that part out: it needs the true iron, which the student is to find.
 from __future__ import annotations
 
 import math
+from functools import cache
 
 import numpy as np
 
@@ -58,25 +59,32 @@ def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str, quan
     return cells
 
 
+@cache
+def _design_formulas(row: int) -> tuple[tuple[str, str, str], ...]:
+    """(cell, formula, defined name) of the design columns E…J of sample row ``row``."""
+    b, c, d = f"$B{row}", f"$C{row}", f"$D{row}"
+    design = (f"={b}^2+{c}^2-2*{d}^2", f"={b}^2-2*{c}^2+{d}^2", f"={b}*{c}", f"={b}*{d}",
+              f"={c}*{d}", f"={b}^2+{c}^2+{d}^2")
+    return tuple((cell_ref(col, row), formula, "cal_r" if col == 10 else f"cal_u{col - 4}")
+                 for col, formula in enumerate(design, start=5))
+
+
 def _samples(sh: Sheet, study, n: int) -> int:
     ctx = sh.ctx
     last = _TOP + n - 1
     sh.header(_TOP - 1, 1, ["i", "x [A/m]", "y [A/m]", "z [A/m]", *_DESIGN, "r = x²+y²+z²",
                             "c_x", "c_y", "c_z", "|c|", "|c|² − B²"])
-    for i, (x, y, z) in enumerate(study.run.samples):
+    # Python floats: the same IEEE operations as numpy's scalars, without their overhead.
+    for i, (x, y, z) in enumerate(np.asarray(study.run.samples, dtype=float).tolist()):
         row = _TOP + i
         sh.value(f"A{row}", i + 1, styles.LABEL, "int")
         for col, value in enumerate((x, y, z), start=2):
-            sh.value(cell_ref(col, row), float(value), styles.GIVEN, "field")
-        b, c, d = f"$B{row}", f"$C{row}", f"$D{row}"
-        design = (f"={b}^2+{c}^2-2*{d}^2", f"={b}^2-2*{c}^2+{d}^2", f"={b}*{c}", f"={b}*{d}",
-                  f"={c}*{d}", f"={b}^2+{c}^2+{d}^2")
+            sh.value(cell_ref(col, row), value, styles.GIVEN, "field")
         values = (x * x + y * y - 2 * z * z, x * x - 2 * y * y + z * z, x * y, x * z, y * z,
                   x * x + y * y + z * z)
-        for col, (formula, value) in enumerate(zip(design, values, strict=True), start=5):
-            sh.formula(cell_ref(col, row), formula, value, quantity="field", index=i,
-                       name="cal_r" if col == 10 else f"cal_u{col - 4}", role="computed",
-                       kind="field")
+        for (ref, formula, name), value in zip(_design_formulas(row), values, strict=True):
+            sh.formula(ref, formula, value, quantity="field", index=i, name=name,
+                       role="computed", kind="field")
     for col, stem in ((2, "x"), (3, "y"), (4, "z"), *((4 + k, f"u{k}") for k in range(1, 6)),
                       (10, "r")):
         ctx.define(f"cal_{stem}", sh.ws, f"{cell_ref(col, _TOP)}:{cell_ref(col, last)}")
@@ -174,20 +182,28 @@ def _square_root(sh: Sheet, study, top: int) -> int:
     return row + 4
 
 
+@cache
+def _corrected_formulas(row: int) -> tuple[tuple[str, str], ...]:
+    """(cell, formula) of c = W⁻¹(b − V) in columns K…M of sample row ``row``."""
+    w = [[f"INDEX(cal_Winv,{i + 1},{j + 1})" for j in range(3)] for i in range(3)]
+    v = [f"INDEX(cal_V,{i + 1})" for i in range(3)]
+    b = (f"$B{row}", f"$C{row}", f"$D{row}")
+    return tuple((cell_ref(11 + i, row),
+                  "=" + "+".join(f"{w[i][j]}*({b[j]}-{v[j]})" for j in range(3)))
+                 for i in range(3))
+
+
 def _corrected(sh: Sheet, study, last: int) -> None:
     """c = W⁻¹(b − V), |c| and |c|² − B² in columns K…O of every sample row."""
     cal = study.calibration
     corrected = cal.correct(study.run.samples)
     magnitude = (corrected**2).sum(axis=1) ** 0.5
-    w = [[f"INDEX(cal_Winv,{i + 1},{j + 1})" for j in range(3)] for i in range(3)]
-    v = [f"INDEX(cal_V,{i + 1})" for i in range(3)]
+    components, sizes = corrected.tolist(), magnitude.tolist()
     for n, row in enumerate(range(_TOP, last + 1)):
-        b = (f"$B{row}", f"$C{row}", f"$D{row}")
-        for i in range(3):
-            terms = "+".join(f"{w[i][j]}*({b[j]}-{v[j]})" for j in range(3))
-            sh.formula(cell_ref(11 + i, row), f"={terms}", corrected[n, i], quantity="field",
+        for i, (ref, formula) in enumerate(_corrected_formulas(row)):
+            sh.formula(ref, formula, components[n][i], quantity="field",
                        name=f"cal_c{'xyz'[i]}", index=n, role="computed", kind="field")
-        sh.formula(f"N{row}", f"=SQRT(SUMSQ(K{row}:M{row}))", magnitude[n], quantity="field",
+        sh.formula(f"N{row}", f"=SQRT(SUMSQ(K{row}:M{row}))", sizes[n], quantity="field",
                    name="cal_mag", index=n, kind="field")
         sh.formula(f"O{row}", f"=N{row}^2-cal_B^2", magnitude[n] ** 2 - cal.field_strength**2,
                    quantity="field", name="cal_res", index=n, role="computed", kind="field")
