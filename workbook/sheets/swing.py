@@ -10,6 +10,9 @@ spreadsheet computed them and the corrected ones beside them.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
 
 from compass.solve import SwingResult
 
@@ -140,6 +143,22 @@ def deviation_formula(angle: str) -> str:
             f"+dev_E*COS(2*{rad})+dev_F*SIN(3*{rad})+dev_G*COS(3*{rad})")
 
 
+@cache
+def _row_formulas(r: int, noise: bool) -> tuple[str, str, tuple[tuple[str, str], ...]]:
+    """Row ``r`` of the table: the ψ cell, the noise cell, and the (cell, formula) of each
+    column of `TABLE` after ψ; δ adds the noise cell when the sheet has one."""
+    col = SwingLayout(1).col
+    psi, delta, K, y, L, dk = (cell_ref(col[c], r) for c in COLUMNS[:6])
+    noise_cell = cell_ref(NOISE_COL, r)
+    delta_formula = "=" + deviation_formula(psi) + (f"+{noise_cell}" if noise else "")
+    coef = [f"$K${FIRST_ROW + k}" for k in range(7)]
+    poly = "+".join(f"{coef[k]}*{psi}^{6 - k}" for k in range(6)) + f"+{coef[6]}"
+    formulas = {"delta": delta_formula, "K": f"={psi}+{delta}", "y": "=" + poly,
+                "L": f"={K}-{y}", "dk": f"={L}-{psi}", "dk2": f"={dk}^2"}
+    return psi, noise_cell, tuple((cell_ref(col[column.stem], r), formulas[column.stem])
+                                  for column in TABLE[1:])
+
+
 def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     comp = result.compensation
     table = comp.table
@@ -162,25 +181,18 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     # Right-hand panel: coefficients (vertical, x⁶ first) and metrics.
     coef_row = FIRST_ROW
     coef_ref = f"K{coef_row}:K{coef_row + 6}"
-    coef = [f"$K${coef_row + k}" for k in range(7)]
     order = comp.order_used
 
-    values = {column.stem: table.column(column.stem) for column in TABLE}
+    # As Python floats (the same numbers, read faster); the formulas are the same in every build.
+    values = {column.stem: np.asarray(table.column(column.stem)).tolist() for column in TABLE}
+    noise_deg = np.asarray(result.swing.noise_deg).tolist() if noise else None
     for i in range(lay.n_rows):
-        r = FIRST_ROW + i
-        psi, delta, K, y, L, dk = (cell_ref(lay.col[c], r) for c in COLUMNS[:6])
+        psi, noise_cell, formulas = _row_formulas(FIRST_ROW + i, noise)
         sh.value(psi, float(values["psi"][i]), styles.GIVEN, TABLE[0].number_kind)
-        delta_formula = "=" + deviation_formula(psi)
         if noise:
-            noise_cell = cell_ref(NOISE_COL, r)
-            sh.value(noise_cell, float(result.swing.noise_deg[i]), styles.GIVEN, "deg")
-            delta_formula += f"+{noise_cell}"
-        poly = "+".join(f"{coef[k]}*{psi}^{6 - k}" for k in range(6)) + f"+{coef[6]}"
-        formulas = {"delta": delta_formula, "K": f"={psi}+{delta}", "y": "=" + poly,
-                    "L": f"={K}-{y}", "dk": f"={L}-{psi}", "dk2": f"={dk}^2"}
-        for column in TABLE[1:]:
-            sh.formula(cell_ref(lay.col[column.stem], r), formulas[column.stem],
-                       values[column.stem][i], quantity=column.quantity,
+            sh.value(noise_cell, float(noise_deg[i]), styles.GIVEN, "deg")
+        for column, (ref, formula) in zip(TABLE[1:], formulas, strict=True):
+            sh.formula(ref, formula, values[column.stem][i], quantity=column.quantity,
                        equation=column.equation, name=f"{column.stem}_{n}", index=i,
                        role=column.role, kind=column.number_kind)
     for name in COLUMNS:
