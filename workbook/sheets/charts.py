@@ -160,8 +160,10 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
 def _values(ctx: BuildContext, ws, col: int, first: int, last: int) -> list[float] | None:
     cached = ctx.cached.get(ws.title, {})
     values = []
+    letter = cell_ref(col, 1)[:-1]
+    cell = ws.cell
     for row in range(first, last + 1):
-        value = cached.get(cell_ref(col, row), ws.cell(row=row, column=col).value)
+        value = cached.get(f"{letter}{row}", cell(row, col).value)
         if isinstance(value, bool) or not isinstance(value, int | float):
             return None
         values.append(float(value))
