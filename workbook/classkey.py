@@ -59,8 +59,7 @@ class StudentKey:
     @property
     def expected(self) -> tuple[Expectation, ...]:
         """Every answer cell with this student's expected value (made when asked)."""
-        return tuple(Expectation(c.name, c.index, c.quantity, value, c.sheet, c.cell,
-                                 c.equation, c.formula)
+        return tuple(c.with_value(value)
                      for c, value in zip(self.cells, self.values, strict=True))
 
 
@@ -87,7 +86,7 @@ class ClassKey:
     def graded_names(self) -> frozenset[str]:
         """The defined names verification reads: the answers, the identity and the
         given data the fingerprint covers."""
-        names = {e.name for s in self.students[:1] for e in s.expected}
+        names = {c.name for s in self.students[:1] for c in s.cells}
         return frozenset(names | set(IDENTITY_NAMES) | set(self.fingerprint_names))
 
     def __post_init__(self) -> None:

@@ -83,6 +83,17 @@ class Expectation:
     formula: str = ""
     """The key's formula of the cell ('' when unknown): what follow-through evaluates."""
 
+    def with_value(self, value: float | str) -> Expectation:
+        """This answer cell expecting ``value`` (a student's), equal to
+        ``dataclasses.replace(self, value=value)``, made without the frozen dataclass's
+        one ``object.__setattr__`` a field: a class key makes one per answer cell of
+        every submission."""
+        made = object.__new__(Expectation)
+        fields = vars(made)
+        fields.update(vars(self))
+        fields["value"] = value
+        return made
+
 
 def quantity_of(name: str, quantity: str) -> Quantity | None:
     """The `Quantity` of an answer: the one its ledger entry names.  A key of an older
@@ -139,7 +150,15 @@ def _classify(value: Any, cell: Cell | None) -> tuple[str, str]:
 
 def grade_value(expectation: Expectation, value: Any, cell: Cell | None = None) -> tuple[str, str]:
     """('right' | 'wrong' | 'missing', reason) for one found value."""
-    if isinstance(expectation.value, str):
+    expected = expectation.value
+    if type(value) is float and type(expected) is float and math.isfinite(value):
+        # the common case, a saved number against a number, graded as below without
+        # classifying it
+        tol = tolerance_for(expectation.name, expectation.index, expectation.quantity)
+        if abs(value - expected) <= max(tol.rel * abs(expected), tol.abs):
+            return "right", ""
+        return "wrong", f"off by {value - expected:+.3g}"
+    if isinstance(expected, str):
         ok = isinstance(value, str) and value.strip() == expectation.value.strip()
         return ("right", "") if ok else (("missing", "empty") if value is None else ("wrong", ""))
     kind, why = _classify(value, cell)

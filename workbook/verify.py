@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import multiprocessing
+import operator
 import tempfile
 from collections.abc import Iterable, Sequence
 from concurrent.futures.process import BrokenProcessPool
@@ -258,11 +259,14 @@ def _verify_job(job: tuple[Path, bool, Path | None], key: ClassKey | None
     return _packed(report) if multiprocessing.parent_process() is not None else report
 
 
+_CELL_FIELDS = operator.attrgetter(*(f.name for f in dataclasses.fields(CellResult)))
+"""A `CellResult`'s fields as a tuple, in the order `CellResult.of` takes them."""
+
+
 def _packed(report: SubmissionReport) -> tuple:
-    cell_fields = [f.name for f in dataclasses.fields(CellResult)]
     head = {f.name: getattr(report, f.name) for f in dataclasses.fields(report)
             if f.name != "cells"}
-    return head, [tuple(getattr(c, name) for name in cell_fields) for c in report.cells]
+    return head, list(map(_CELL_FIELDS, report.cells))
 
 
 def _unpacked(item: SubmissionReport | tuple) -> SubmissionReport:
