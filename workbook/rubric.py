@@ -20,6 +20,7 @@ point for 25 cells, the turn table's 50 cells 1 point).
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
@@ -242,10 +243,15 @@ class BlockScore:
                 "wrong": self.counts.get("wrong", 0), "missing": self.counts.get("missing", 0)}
 
 
+@functools.lru_cache(maxsize=64)  # every submission of a class has the same answer names
+def _blocks_of(rubric: Rubric, names: tuple[str, ...]) -> tuple[Block, ...]:
+    return tuple(rubric.blocks(names))
+
+
 def score_blocks(cells: Iterable[Any], rubric: Rubric) -> list[BlockScore]:
     """The block scores of graded cells (anything with ``name`` and ``status``)."""
     cells = list(cells)
-    blocks = rubric.blocks(c.name for c in cells)
+    blocks = _blocks_of(rubric, tuple(c.name for c in cells))
     by_name = {n: b for b in blocks for n in b.names}
     scores = {b.key: BlockScore(b.key, b.names, b.points) for b in blocks}
     for c in cells:
