@@ -273,7 +273,7 @@ class _WorkbookPart(_Handler):
         self._chars = 0
 
     def start(self, name: str, attrs: dict[str, str]) -> None:
-        local = _local(name)
+        local = name if ":" not in name else _local(name)
         if local == "sheet":
             self.sheets.append((attrs.get("name", ""), _attr(attrs, "id") or ""))
         elif local == "definedName":
@@ -297,7 +297,8 @@ class _WorkbookPart(_Handler):
             self._buf.append(data)
 
     def end(self, name: str) -> None:
-        if self._name is not None and _local(name) == "definedName":
+        if self._name is not None and (name if ":" not in name else _local(name)) \
+                == "definedName":
             self.names.append((*self._name, "".join(self._buf)))
             self._name = None
 
@@ -579,7 +580,9 @@ def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
         ref, number, attrs, empty, inner = cell.groups()
         if number is not None and len(number) <= longest:  # no more characters than bytes
             coordinate = ref.decode("ascii")
-            found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace")))
+            value = _decimal(number)
+            found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace"))
+                                          if value is None else value)
             continue
         if number is not None:  # too long: the general path refuses it in its words
             attrs, inner = b"", b"<v>" + number + b"</v>"
@@ -587,6 +590,18 @@ def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
             return _self_named_cells_by_search(data, wanted, sheet, path, limits)
         _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
     return found
+
+
+def _decimal(text: bytes) -> float | None:
+    """What `_number` makes of a saved number written with a decimal point (the usual
+    answer), read from its bytes; None for anything else, which `_number` reads."""
+    if b"." not in text:
+        return None  # an integer keeps its type, and a text without a point is not one
+    try:
+        value = float(text)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
 
 
 _PATTERN_MAX_CELLS = 4096

@@ -319,7 +319,7 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
         if cell is None:
             continue
         found[cell] = r.found
-        if r.status != "right" or not values_agree(r.found, e.value):
+        if r.status != "right" or (r.found != e.value and not values_agree(r.found, e.value)):
             differs.add(cell)
     wrong = {(expectations[i].sheet, expectations[i].cell): float(results[i].found)
              for i in wrong_cells}

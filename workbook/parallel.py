@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import ctypes.util
+import gc
 import os
 import signal
 from collections.abc import Callable, Iterable, Iterator, Sequence
@@ -45,6 +46,9 @@ def _share(value: Any, parent: int) -> None:
     global _SHARED
     die_with_parent(parent)
     _SHARED = value
+    # What the worker inherited lives as long as it does: kept out of the collector's
+    # scans, its pages are not copied from the parent's by the collector touching them.
+    gc.freeze()
 
 
 def _call_with_shared(job: tuple[Callable, Any]) -> Any:

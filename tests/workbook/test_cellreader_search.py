@@ -44,3 +44,17 @@ def test_a_cell_inside_a_cell_is_read_by_the_lookup(tmp_path):
     values = [c.value for _, _, c in named_cells(read_named_cells(case), "block")]
     # B1 and C1 are found whatever A1 holds; A1 reads the first <v> after its start tag
     assert values == [2, 2, 3]
+
+
+@pytest.mark.parametrize("text", [b"1.5", b" 1.5 ", b"-0.25", b"-0.0", b"1.", b".5", b"1.5e3",
+                                  b"1.5E-3", b"1_0.5", b"+1.5", b"1.5\t", b"12345678901234.5",
+                                  b"1.5e999", b"-1.5e999", b"nan", b"1.2.3", b"12", b"-7",
+                                  b"\xd9\xa1.5", b"\xa01.5", b"", b"."])
+def test_a_decimal_read_from_its_bytes_is_what_the_text_reads(text):
+    """The plain number's shortcut (`_decimal`) gives `_number`'s value, or leaves it to
+    `_number`: an integer, a non-finite or non-ASCII text."""
+    from workbook.cellreader import _decimal, _number
+
+    fast, slow = _decimal(text), _number(text.decode("utf-8", "replace"))
+    if fast is not None:
+        assert type(slow) is float and repr(fast) == repr(slow)
