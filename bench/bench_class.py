@@ -17,8 +17,9 @@
    cheapest openpyxl load, which parses no sheet) and fully (``data_only=True``).
 Targets: generation and verification each at most 10 s for 300 students; verification
 at most 0.3 times bare openpyxl's read-only load of the same files.  The CPU time of one
-process is printed beside the wall times (per submission, and as a ratio to the
-read-only load's): on a machine shared with other work it is the figure that carries.
+process (the less of two runs, with and without follow-through alternately) is printed
+beside the wall times (per submission, and as a ratio to the read-only load's): on a
+machine shared with other work it is the figure that carries.
 """
 
 from __future__ import annotations
@@ -135,13 +136,14 @@ def main(argv: list[str] | None = None) -> int:
             reports = verify_submissions(paths, key, quiet=True)
             t_verify = min(t_verify, time.perf_counter() - start)
         # the same, in this one process, by its CPU time: what the other processes on a
-        # shared machine do not change
-        cpu = {}
-        for flag in (False, True):
-            verify_module.FOLLOW_THROUGH = flag
-            start = time.process_time()
-            verify_submissions(paths, key, quiet=True, workers=1)
-            cpu[flag] = time.process_time() - start
+        # shared machine change least; alternately too, the less of two runs of each
+        cpu = {False: float("inf"), True: float("inf")}
+        for _ in range(2):
+            for flag in (False, True):
+                verify_module.FOLLOW_THROUGH = flag
+                start = time.process_time()
+                verify_submissions(paths, key, quiet=True, workers=1)
+                cpu[flag] = min(cpu[flag], time.process_time() - start)
         carried = [r for i, r in enumerate(reports) if i % 3 == 1]
         full = sum(r.points == r.max_points and r.status == "checked"
                    for i, r in enumerate(reports) if i % 3 != 1)
