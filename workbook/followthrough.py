@@ -328,11 +328,14 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
                            _name_reader(wb))
     consistent = consistent_cells(plan, wrong, values, differs)
     out = list(results)
+    reasons: dict[tuple[str, ...], str] = {}  # a column's cells share their upstream
     for i in wrong_cells:
         upstream = consistent.get((expectations[i].sheet, expectations[i].cell))
         if upstream is not None:
+            reason = reasons.get(upstream)
+            if reason is None:
+                reason = reasons[upstream] = consistent_reason(upstream, lang)
             r = out[i]
             out[i] = type(r).of(r.name, r.index, r.quantity, r.sheet, r.cell, r.expected,
-                                r.found, "consistent", consistent_reason(upstream, lang),
-                                r.equation, upstream)
+                                r.found, "consistent", reason, r.equation, upstream)
     return out
