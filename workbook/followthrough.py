@@ -319,7 +319,7 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
         if cell is None:
             continue
         found[cell] = r.found
-        if r.status != "right" or not values_agree(r.found, e.value):
+        if r.status != "right" or (r.found != e.value and not values_agree(r.found, e.value)):
             differs.add(cell)
     wrong = {(expectations[i].sheet, expectations[i].cell): float(results[i].found)
              for i in wrong_cells}
@@ -328,11 +328,14 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
                            _name_reader(wb))
     consistent = consistent_cells(plan, wrong, values, differs)
     out = list(results)
+    reasons: dict[tuple[str, ...], str] = {}  # a column's cells share their upstream
     for i in wrong_cells:
         upstream = consistent.get((expectations[i].sheet, expectations[i].cell))
         if upstream is not None:
+            reason = reasons.get(upstream)
+            if reason is None:
+                reason = reasons[upstream] = consistent_reason(upstream, lang)
             r = out[i]
             out[i] = type(r).of(r.name, r.index, r.quantity, r.sheet, r.cell, r.expected,
-                                r.found, "consistent", consistent_reason(upstream, lang),
-                                r.equation, upstream)
+                                r.found, "consistent", reason, r.equation, upstream)
     return out
