@@ -13,7 +13,7 @@ public API and save it with ``Workbook.save``:
 
 What none of them has is the project's own cost: the core's computation (``solve``),
 the ledger, the layout helpers, page setup, and the cached value of every formula cell
-(``workbook.cached``; openpyxl alone writes formulas with an empty ``<v/>``).  The target (build within 1.5×) is judged
+(``workbook.writing.cached``; openpyxl alone writes formulas with an empty ``<v/>``).  The target (build within 1.5×) is judged
 against "content", the raw openpyxl cost of the same output; the other two ratios are
 printed beside it.  All are timed in the same process; medians of the runs.
 """
@@ -39,7 +39,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from compass.scenario import load_scenario  # noqa: E402
-from workbook.build import DEFAULT_TEMPLATE, build_workbook, write_workbook  # noqa: E402
+from workbook.writing.build import DEFAULT_TEMPLATE, build_workbook, write_workbook  # noqa: E402
 
 TARGET_RATIO = 1.5
 

@@ -9,7 +9,7 @@
 3. ``verify_submissions`` of all N with the class key, with follow-through (every third
    submission fits Swing 24 with a 5th-order trendline and computes the rest of the
    sheet from it: its y, L, δk, δk² and metrics are graded "consistent") and, in the
-   same run, without it (``workbook.verify.FOLLOW_THROUGH = False``), alternately, the
+   same run, without it (``workbook.classwork.verify.FOLLOW_THROUGH = False``), alternately, the
    faster of two runs of each; the target: follow-through at most 1.2 × without;
 4. for reference, in the same run: bare openpyxl writing the same cells (the values
    of every non-empty cell of one exercise) into N fresh workbooks, and bare openpyxl
@@ -37,10 +37,10 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 from reference import bare_write, write_roster  # noqa: E402
 
-from workbook.classkey import load_key  # noqa: E402
-from workbook.classroom import make_class  # noqa: E402
-from workbook.rubric import DEFAULT_RUBRIC  # noqa: E402
-from workbook.verify import verify_submissions  # noqa: E402
+from workbook.classwork.classkey import load_key  # noqa: E402
+from workbook.classwork.classroom import make_class  # noqa: E402
+from workbook.classwork.rubric import DEFAULT_RUBRIC  # noqa: E402
+from workbook.classwork.verify import verify_submissions  # noqa: E402
 
 TARGET_S = 10.0
 VERIFY_RATIO = 0.3
@@ -121,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
         t_fill = time.perf_counter() - start
 
         key = load_key(result.manifest)
-        import workbook.verify as verify_module
+        import workbook.classwork.verify as verify_module
 
         # alternately without and with follow-through, the faster of two runs of each:
         # the machine's load changes between runs

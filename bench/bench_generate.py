@@ -6,7 +6,7 @@
 Printed, in one run:
 
 1. ``make_class`` for a roster of N students (the exercises stamped from the first one,
-   `workbook.stamp`), wall time and the peak memory of the run (this process and its
+   `workbook.writing.stamp`), wall time and the peak memory of the run (this process and its
    workers);
 2. bare openpyxl writing the same cells (the values of every non-empty cell of one
    exercise, no styles, names or charts) into N fresh workbooks, on one process — the
@@ -44,12 +44,12 @@ from reference import bare_write, write_roster  # noqa: E402
 
 import workbook  # noqa: E402, F401  (first: it chooses openpyxl's XML writer, see workbook/__init__.py)
 from compass.variants import draw_variant, load_class_template  # noqa: E402
-from workbook.answer_key import AnswerKey  # noqa: E402
-from workbook.build import build_workbook  # noqa: E402
-from workbook.classkey import load_key  # noqa: E402
-from workbook.classroom import _StudentEntries, make_class  # noqa: E402
-from workbook.reproducible import workbook_bytes  # noqa: E402
-from workbook.stamp import ExerciseStamp  # noqa: E402
+from workbook.classwork.answer_key import AnswerKey  # noqa: E402
+from workbook.classwork.classkey import load_key  # noqa: E402
+from workbook.classwork.classroom import _StudentEntries, make_class  # noqa: E402
+from workbook.writing.build import build_workbook  # noqa: E402
+from workbook.writing.reproducible import workbook_bytes  # noqa: E402
+from workbook.writing.stamp import ExerciseStamp  # noqa: E402
 
 TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 TARGET_RATIO = 0.3

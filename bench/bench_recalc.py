@@ -28,8 +28,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from compass.scenario import load_scenario  # noqa: E402
-from workbook.build import DEFAULT_TEMPLATE, build_workbook, write_workbook  # noqa: E402
 from workbook.recalc import find_soffice, recalculate, recalculate_many  # noqa: E402
+from workbook.writing.build import DEFAULT_TEMPLATE, build_workbook, write_workbook  # noqa: E402
 
 TARGET_RATIO = 1.2
 CLI = ROOT / ".venv" / "bin" / "compass-workbook"

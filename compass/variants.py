@@ -181,7 +181,7 @@ def parse_class_template(data: dict, source: str = "<memory>") -> ClassTemplate:
         if key in ("noise_std_deg", "calibration_noise_A_per_m") and low < 0:
             raise TemplateError(f"[ranges] {key}: must be >= 0, got {low}")
         ranges[key] = (low, high)
-    # [rubric] is grading configuration, read by the workbook layer (workbook.rubric)
+    # [rubric] is grading configuration, read by the workbook layer (workbook.classwork.rubric)
     base = parse_scenario({k: v for k, v in data.items() if k not in ("class", "ranges", "rubric")},
                           source=source)
     return ClassTemplate(base=base, ranges=ranges, seed=seed, decimals=decimals, source=source)

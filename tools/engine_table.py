@@ -3,7 +3,7 @@
 Writes the thesis workbook (English, Czech) and a student's exercise filled with the
 formulas a student types, lets every engine found on the machine compute them, and
 counts, per engine and workbook, the ledger cells that agree with the core within the
-engine tolerance (workbook.ledger), the largest relative difference and the cells
+engine tolerance (workbook.writing.ledger), the largest relative difference and the cells
 holding an error value.  "cached values" is what a reader that does not recalculate
 sees (Excel's Protected View, pandas, openpyxl ``data_only=True``).  The thesis
 workbooks go to LibreOffice and Gnumeric with a poisoned cache (−999 everywhere), so
@@ -31,16 +31,16 @@ import openpyxl  # noqa: E402
 
 from compass.scenario import load_scenario  # noqa: E402
 from tests.workbook.test_end_to_end import fill_like_a_student  # noqa: E402
-from workbook.build import DEFAULT_TEMPLATE, build_workbook, write_workbook  # noqa: E402
-from workbook.cached import ERROR_VALUES  # noqa: E402
-from workbook.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL, values_agree  # noqa: E402
 from workbook.recalc import (  # noqa: E402
     find_soffice,
     find_ssconvert,
     recalculate,
     recalculate_with_gnumeric,
 )
-from workbook.reproducible import save_workbook_reproducibly  # noqa: E402
+from workbook.writing.build import DEFAULT_TEMPLATE, build_workbook, write_workbook  # noqa: E402
+from workbook.writing.cached import ERROR_VALUES  # noqa: E402
+from workbook.writing.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL, values_agree  # noqa: E402
+from workbook.writing.reproducible import save_workbook_reproducibly  # noqa: E402
 
 POISON = -999.0
 

@@ -36,11 +36,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from compass.variants import load_template  # noqa: E402
-from workbook.build import build_workbook  # noqa: E402
-from workbook.classroom import make_class  # noqa: E402
-from workbook.ledger import ENGINE_ABS_TOL  # noqa: E402
-from workbook.reproducible import DEFAULT_TIMESTAMP, workbook_bytes  # noqa: E402
+from workbook.classwork.classroom import make_class  # noqa: E402
 from workbook.templates import DEFAULT_CLASS, DEFAULT_SCENARIO, shipped_path  # noqa: E402
+from workbook.writing.build import build_workbook  # noqa: E402
+from workbook.writing.ledger import ENGINE_ABS_TOL  # noqa: E402
+from workbook.writing.reproducible import DEFAULT_TIMESTAMP, workbook_bytes  # noqa: E402
 
 GOLDEN = ROOT / "tests" / "golden"
 PARTS = ("xl/workbook.xml", "xl/charts/*.xml", "xl/drawings/*.xml", "docProps/core.xml")

@@ -10,7 +10,7 @@ __all__ = [
     "RosterError",
     "SubmissionError",
     "OutputExistsError",
-    # Leaves raised by workbook.untrusted / safe_paths / atomic / reproducible (docs/security.md).
+    # Leaves raised by workbook.reading.untrusted / safe_paths / atomic / reproducible (docs/security.md).
     "UnreadableFileError",
     "EmptyFileError",
     "NotAZipError",
@@ -27,12 +27,12 @@ __all__ = [
     "OutputFolderError",
     "OutputWriteError",
     "SourceDateEpochError",
-    # Leaves raised while checking submissions (workbook.verify, workbook.classkey).
+    # Leaves raised while checking submissions (workbook.classwork.verify, workbook.classwork.classkey).
     "UncalculatedWorkbookError",
     "UnmatchedSubmissionError",
     "ForeignClassError",
     "KeyFileError",
-    # Leaves raised by workbook.classroom when regenerating a class with --force.
+    # Leaves raised by workbook.classwork.classroom when regenerating a class with --force.
     "ClassSeedMismatchError",
     "ChangedClassFileError",
 ]
@@ -59,7 +59,7 @@ class OutputExistsError(WorkbookError):
     """The output file exists; choose another path or pass ``--force`` to overwrite it."""
 
 
-# --- Untrusted workbooks (workbook.untrusted). Each is a SubmissionError, so a batch that
+# --- Untrusted workbooks (workbook.reading.untrusted). Each is a SubmissionError, so a batch that
 # catches SubmissionError reports the file and goes on with the next one.
 
 
@@ -130,12 +130,12 @@ class UnsafeXmlParserError(WorkbookError):
     ``defusedxml`` and do not set ``OPENPYXL_DEFUSEDXML=False``."""
 
 
-# --- Output files (workbook.safe_paths, workbook.atomic, workbook.reproducible).
+# --- Output files (workbook.classwork.safe_paths, workbook.atomic, workbook.writing.reproducible).
 
 
 class UnsafePathError(WorkbookError):
     """A file name would leave the output folder or is not a plain name; this is a bug in
-    the caller (names must come from ``workbook.safe_paths``)."""
+    the caller (names must come from ``workbook.classwork.safe_paths``)."""
 
 
 class OutputFolderError(WorkbookError):
@@ -152,7 +152,7 @@ class SourceDateEpochError(WorkbookError):
     to e.g. ``$(git log -1 --format=%ct)`` or unset it."""
 
 
-# --- Checking submissions (workbook.verify, workbook.classkey).
+# --- Checking submissions (workbook.classwork.verify, workbook.classwork.classkey).
 
 
 class UncalculatedWorkbookError(SubmissionError):
@@ -177,7 +177,7 @@ class KeyFileError(WorkbookError):
     ``compass-workbook class`` wrote, or regenerate the class with the same seed."""
 
 
-# --- Regenerating a class over an earlier one (workbook.classroom, --force).
+# --- Regenerating a class over an earlier one (workbook.classwork.classroom, --force).
 
 
 class ClassSeedMismatchError(WorkbookError):

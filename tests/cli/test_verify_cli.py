@@ -197,7 +197,7 @@ def test_results_are_kept_when_an_annotated_copy_cannot_be_written(tmp_path, cap
     # A read-only folder of submissions (simulated: the tests may run as root, whom
     # permissions do not stop): the report and the gradebook are still written, the
     # message points to --annotate-dir, and with it the copies go elsewhere.
-    from workbook import annotate
+    from workbook.classwork import annotate
     from workbook.errors import OutputFolderError
 
     folder = _class(tmp_path, capsys)
@@ -226,7 +226,7 @@ def test_results_are_kept_when_an_annotated_copy_cannot_be_written(tmp_path, cap
 
 
 def test_the_gradebook_failing_keeps_the_reports(tmp_path, capsys, monkeypatch):
-    from workbook import verify
+    from workbook.classwork import verify
     from workbook.errors import OutputWriteError
 
     folder = _class(tmp_path, capsys)

@@ -13,8 +13,8 @@ from pathlib import Path
 
 from compass.scenario import load_scenario
 from tests.conftest import ROOT, THESIS_TEMPLATE
-from workbook.build import BuiltWorkbook, build_workbook, write_workbook
-from workbook.classroom import make_class
+from workbook.classwork.classroom import make_class
+from workbook.writing.build import BuiltWorkbook, build_workbook, write_workbook
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 ROSTER = "id;jméno\n101;Jiří Nováček\n"
@@ -51,10 +51,10 @@ def write_annotated(klass, folder: Path) -> Path:
     """An annotated copy of the class's first exercise, filled, saved by LibreOffice and
     checked with one answer spoiled (needs LibreOffice)."""
     from tests.workbook.test_end_to_end import fill_like_a_student
-    from workbook.annotate import annotate_submission
-    from workbook.classkey import load_key
+    from workbook.classwork.annotate import annotate_submission
+    from workbook.classwork.classkey import load_key
+    from workbook.classwork.verify import verify_submission
     from workbook.recalc import recalculate
-    from workbook.verify import verify_submission
 
     member = klass.members[0]
     typed = fill_like_a_student(member.path, member.variant.scenario, folder / "typed.xlsx",

@@ -1,6 +1,6 @@
 """A small stand-in for the exercise workbook, with the defined names of the real one.
 
-The layout is deliberately different from ``workbook.build`` (one sheet per swing,
+The layout is deliberately different from ``workbook.writing.build`` (one sheet per swing,
 columns in another order): verify must find answers by their defined names only.
 Expected values come from the core (`compass.solve`).
 """
@@ -16,15 +16,15 @@ from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 
 from compass.solve import Results, solve
-from workbook.ledger import Ledger, LedgerEntry
-from workbook.textcells import write_text
+from workbook.writing.ledger import Ledger, LedgerEntry
+from workbook.writing.textcells import write_text
 
 __all__ = ["SyntheticBuilt", "build_synthetic", "write_synthetic", "COLUMNS"]
 
 COLUMNS = ("psi", "delta", "K", "y", "L", "dk", "dk2")
 # The quantities as a key of an older version wrote them ('deviation_squared', and
-# 'metric' below), outside workbook.quantities.QUANTITIES: the verify tests grade them
-# through the swing sheet's spec of their defined names (workbook.grading.quantity_of).
+# 'metric' below), outside workbook.writing.quantities.QUANTITIES: the verify tests grade them
+# through the swing sheet's spec of their defined names (workbook.classwork.grading.quantity_of).
 _QUANTITY = {"psi": "heading", "delta": "deviation", "K": "heading", "y": "deviation",
              "L": "heading", "dk": "deviation", "dk2": "deviation_squared"}
 
@@ -90,6 +90,6 @@ def build_synthetic(scenario, *, mode: str = "exercise", identity: dict | None =
 
 
 def write_synthetic(built: SyntheticBuilt, path: Path, force: bool = False) -> None:
-    from workbook.reproducible import save_workbook_reproducibly
+    from workbook.writing.reproducible import save_workbook_reproducibly
 
     save_workbook_reproducibly(built.workbook, path, force=force)

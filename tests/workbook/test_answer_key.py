@@ -1,7 +1,7 @@
 """The streamed answer key against openpyxl's own writer, and what it keeps in memory.
 
 The reference is the key as openpyxl's write-only writer makes it from the same rows
-(header texts bold, roster text through `workbook.textcells.write_text`, the panes frozen
+(header texts bold, roster text through `workbook.writing.textcells.write_text`, the panes frozen
 at E4): `AnswerKey` must give the same bytes, for hostile roster text too.
 """
 
@@ -16,9 +16,9 @@ from types import SimpleNamespace
 import openpyxl
 import pytest
 
-from workbook.answer_key import FROZEN_AT, SHEET_TITLE, AnswerKey
-from workbook.reproducible import in_memory_rows, workbook_bytes
-from workbook.textcells import write_text
+from workbook.classwork.answer_key import FROZEN_AT, SHEET_TITLE, AnswerKey
+from workbook.writing.reproducible import in_memory_rows, workbook_bytes
+from workbook.writing.textcells import write_text
 
 SCHEMA = [
     {"name": "K_24", "quantity": "heading", "sheet": "Swing 24", "indices": [0, 1, 2],

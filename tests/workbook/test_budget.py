@@ -10,8 +10,9 @@ import time
 
 import pytest
 
-from workbook import budget, verify
+from workbook.classwork import verify
 from workbook.errors import SubmissionTimeoutError
+from workbook.reading import budget
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
                                 reason="setitimer and RLIMIT_AS as Linux has them")

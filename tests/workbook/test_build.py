@@ -13,10 +13,10 @@ from openpyxl.worksheet.formula import ArrayFormula
 
 from compass.scenario import load_scenario
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import SHEETS, BuiltWorkbook, build_workbook, with_sheet, write_workbook
 from workbook.errors import OutputExistsError, WorkbookError
-from workbook.i18n import LABELS
-from workbook.styles import ANSWER
+from workbook.writing.build import SHEETS, BuiltWorkbook, build_workbook, with_sheet, write_workbook
+from workbook.writing.i18n import LABELS
+from workbook.writing.styles import ANSWER
 
 WRITTEN_FLOAT_REL_TOL = 1e-15
 """openpyxl writes numbers with 16 significant digits (not the 17 of a round trip)."""
@@ -229,9 +229,9 @@ def test_a_place_and_date_template_says_where_the_field_came_from(tmp_path):
 
 
 def test_a_cell_has_one_role_and_a_quantity_of_the_closed_set(scenario):
-    from workbook.layout import BuildContext, Sheet
-    from workbook.ledger import Ledger
-    from workbook.styles import register_styles
+    from workbook.writing.layout import BuildContext, Sheet
+    from workbook.writing.ledger import Ledger
+    from workbook.writing.styles import register_styles
 
     wb = openpyxl.Workbook()
     register_styles(wb)

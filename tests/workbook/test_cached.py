@@ -8,11 +8,11 @@ import io
 import openpyxl
 from openpyxl.worksheet.formula import ArrayFormula
 
-from workbook import styles
-from workbook.cached import fill_cached_values
-from workbook.layout import BuildContext, Sheet
-from workbook.ledger import Ledger
-from workbook.reproducible import workbook_bytes
+from workbook.writing import styles
+from workbook.writing.cached import fill_cached_values
+from workbook.writing.layout import BuildContext, Sheet
+from workbook.writing.ledger import Ledger
+from workbook.writing.reproducible import workbook_bytes
 
 
 def test_each_type_is_cached_as_its_cell_type():

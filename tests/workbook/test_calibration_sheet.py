@@ -10,7 +10,7 @@ from openpyxl.worksheet.formula import ArrayFormula
 from compass.calibration import solve_calibration
 from compass.scenario import load_scenario
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import build_workbook, write_workbook
+from workbook.writing.build import build_workbook, write_workbook
 
 EXERCISE_ANSWERS = 9 + 9 + 3 + 1 + 3 + 3 + 9 + 40 + 2  # LINEST, M, p, q, V, k/det/B, A, |c|, ε/fitness
 

@@ -11,7 +11,7 @@ from dataclasses import FrozenInstanceError, fields
 
 import pytest
 
-from workbook.report import CellResult
+from workbook.classwork.report import CellResult
 
 ARGS = ("K_24", 3, "heading", "Swing 24", "C8", 12.5, 12.75, "wrong", "off by +0.25", "6.2",
         ("coef_24",))

@@ -14,10 +14,10 @@ from openpyxl.workbook.defined_name import DefinedName
 
 from tests.conftest import ROOT
 from tests.workbook import hostile
-from workbook.cellreader import NotANumber, read_named_cells
-from workbook.classroom import make_class
+from workbook.classwork.classroom import make_class
 from workbook.errors import XmlAttackError
-from workbook.submission import named_cells
+from workbook.reading.cellreader import NotANumber, read_named_cells
+from workbook.reading.submission import named_cells
 
 
 def _openpyxl_values(path: Path) -> dict[tuple[str, str], object]:
@@ -122,7 +122,7 @@ def test_a_quoted_sheet_name_with_an_apostrophe(tmp_path):
 @pytest.mark.parametrize("form", ["plain", "no_r"])
 def test_a_cell_no_name_covers_is_read_with_its_sheet_once(tmp_path, form, monkeypatch):
     # Follow-through reads the cells the key's formulas refer to, named or not.
-    from workbook import cellreader
+    from workbook.reading import cellreader
 
     rows = ('<row r="1"><c r="A1"><v>1</v></c><c r="B1"><v>2</v></c></row>'
             '<row r="5"><c r="D5"><v>7.25</v></c></row>')

@@ -9,8 +9,8 @@ import pytest
 from openpyxl.workbook.defined_name import DefinedName
 
 from tests.workbook import hostile
-from workbook.cellreader import read_named_cells
-from workbook.submission import named_cells
+from workbook.reading.cellreader import read_named_cells
+from workbook.reading.submission import named_cells
 
 
 @pytest.mark.parametrize("rows", [40, 3000])  # 120 wanted cells, and 9000 (past the pattern)
@@ -53,7 +53,7 @@ def test_a_cell_inside_a_cell_is_read_by_the_lookup(tmp_path):
 def test_a_decimal_read_from_its_bytes_is_what_the_text_reads(text):
     """The plain number's shortcut (`_decimal`) gives `_number`'s value, or leaves it to
     `_number`: an integer, a non-finite or non-ASCII text."""
-    from workbook.cellreader import _decimal, _number
+    from workbook.reading.cellreader import _decimal, _number
 
     fast, slow = _decimal(text), _number(text.decode("utf-8", "replace"))
     if fast is not None:

@@ -9,7 +9,7 @@ import pytest
 from compass.deviation import DeviationCoefficients
 from compass.scenario import load_scenario
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import build_workbook
+from workbook.writing.build import build_workbook
 
 
 @pytest.mark.parametrize("coefficients", [

@@ -11,8 +11,8 @@ from compass.solve import solve
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT
 from tests.workbook import synthetic
-from workbook.classkey import load_key
-from workbook.classroom import make_class
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
 from workbook.errors import KeyFileError
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"

@@ -18,14 +18,14 @@ from compass.solve import solve
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT
 from tests.workbook import synthetic
-from workbook.classroom import make_class
+from workbook.classwork.classroom import make_class
 from workbook.errors import (
     ChangedClassFileError,
     ClassSeedMismatchError,
     OutputExistsError,
     RosterError,
 )
-from workbook.textcells import clean_text
+from workbook.writing.textcells import clean_text
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 

@@ -10,11 +10,11 @@ from pathlib import Path
 import pytest
 
 from tests.workbook import hostile
-from workbook import converted
-from workbook.converted import convert_to_xlsx, convertible_kind
+from workbook.classwork.verify import verify_submission, verify_submissions
 from workbook.errors import ArchiveLimitError
-from workbook.untrusted import ZipLimits
-from workbook.verify import verify_submission, verify_submissions
+from workbook.reading import converted
+from workbook.reading.converted import convert_to_xlsx, convertible_kind
+from workbook.reading.untrusted import ZipLimits
 
 
 def _ods(folder: Path, name: str = "calc.ods", payload: bytes = b"") -> Path:

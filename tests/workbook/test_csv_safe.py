@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from workbook.csv_safe import CSV_TRIGGERS, neutralise_csv_field, write_csv
+from workbook.classwork.csv_safe import CSV_TRIGGERS, neutralise_csv_field, write_csv
 from workbook.errors import OutputExistsError
 from workbook.recalc import convert
 

@@ -20,12 +20,12 @@ import openpyxl
 import pytest
 
 from tests.workbook.test_end_to_end import CLASS_TEMPLATE, fill_like_a_student
-from workbook.classkey import load_key
-from workbook.classroom import make_class
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
+from workbook.classwork.rubric import DEFAULT_RUBRIC
+from workbook.classwork.verify import verify_submission
 from workbook.cli import main
 from workbook.recalc import convert, recalculate
-from workbook.rubric import DEFAULT_RUBRIC
-from workbook.verify import verify_submission
 
 pytestmark = pytest.mark.libreoffice
 

@@ -19,12 +19,12 @@ from openpyxl.worksheet.formula import ArrayFormula
 
 from compass.scenario import load_scenario
 from tests.conftest import ROOT, THESIS_TEMPLATE
-from workbook.build import build_workbook, write_workbook
-from workbook.classkey import load_key
-from workbook.classroom import make_class
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
+from workbook.classwork.rubric import DEFAULT_RUBRIC
+from workbook.classwork.verify import verify_submission
 from workbook.recalc import recalculate
-from workbook.rubric import DEFAULT_RUBRIC
-from workbook.verify import verify_submission
+from workbook.writing.build import build_workbook, write_workbook
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 ROSTER = "Osobní číslo;Příjmení;Jméno\n101;Nováček;Jiří\n102;Dvořáková;Eva\n103;Žák;Ondřej\n"
@@ -157,8 +157,8 @@ def test_files_saved_without_values_are_recalculated_in_one_libreoffice_call(
         libreoffice, klass, tmp_path, monkeypatch):
     # Two students' files typed by a program (formulas, no computed values): verify sends
     # both to LibreOffice in one call, not one start-up per file, and grades each in full.
-    import workbook.verify as verify_module
-    from workbook.verify import verify_submissions
+    import workbook.classwork.verify as verify_module
+    from workbook.classwork.verify import verify_submissions
 
     typed = []
     for member in klass.members[:2]:

@@ -7,8 +7,8 @@ import pytest
 from compass.errata import ERRATA
 from compass.scenario import load_scenario
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import build_workbook
-from workbook.i18n import label
+from workbook.writing.build import build_workbook
+from workbook.writing.i18n import label
 
 
 @pytest.mark.parametrize("lang", ["en", "cs"])

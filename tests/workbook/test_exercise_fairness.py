@@ -20,7 +20,7 @@ import pytest
 
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT
-from workbook.build import build_workbook, write_workbook
+from workbook.writing.build import build_workbook, write_workbook
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 SEED = 2025
@@ -221,9 +221,9 @@ def test_the_azimuth_and_scu_answers_of_two_students_differ(tmp_path):
 
 
 def test_copy_detection_covers_the_azimuth_and_scu_data(tmp_path):
-    from workbook.classkey import load_key, match_student
-    from workbook.classroom import make_class
-    from workbook.submission import open_submission_values, read_identity
+    from workbook.classwork.classkey import load_key, match_student
+    from workbook.classwork.classroom import make_class
+    from workbook.reading.submission import open_submission_values, read_identity
 
     roster = tmp_path / "roster.csv"
     roster.write_text("id;name\n101;Jiří Nováček\n102;Eva Dvořáková\n", encoding="utf-8")

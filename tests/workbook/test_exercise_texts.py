@@ -10,8 +10,8 @@ import pytest
 
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT
-from workbook.build import build_workbook
-from workbook.i18n import equation_text, label
+from workbook.writing.build import build_workbook
+from workbook.writing.i18n import equation_text, label
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 

@@ -4,7 +4,7 @@
 the frozen dataclass's per-field ``object.__setattr__``; it must give what
 ``dataclasses.replace`` gives.  `grade_value` grades a saved float against a float
 without classifying it first; the verdicts are checked here against the tolerance rule
-of `workbook.grading.Tolerance` (``|found − expected| <= max(rel·|expected|, abs)``),
+of `workbook.classwork.grading.Tolerance` (``|found − expected| <= max(rel·|expected|, abs)``),
 computed in the test.
 """
 
@@ -15,7 +15,7 @@ from dataclasses import FrozenInstanceError, replace
 
 import pytest
 
-from workbook.grading import Expectation, grade_value, tolerance_for
+from workbook.classwork.grading import Expectation, grade_value, tolerance_for
 
 CELL = Expectation("dk_24", 3, "residual", 0.0, "Swing 24", "H8", "6.12", "=F8-A8")
 

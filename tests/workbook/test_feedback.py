@@ -16,16 +16,16 @@ import pytest
 
 from tests.conftest import ROOT
 from tests.workbook import synthetic
-from workbook.annotate import annotate_submission, cell_comment
-from workbook.classkey import load_key
-from workbook.classroom import make_class
-from workbook.gradebook import gradebook_rows, write_gradebook, write_moodle_import
-from workbook.grading import TOLERANCES, tolerance_for
-from workbook.i18n import LABELS
-from workbook.messages import MESSAGES, PLURALS, count, flag_text, message, number
-from workbook.report import CellResult, SubmissionReport, format_report, format_summary
-from workbook.rubric import DEFAULT_RUBRIC, tidy_points
-from workbook.verify import check_submissions, verify_submissions
+from workbook.classwork.annotate import annotate_submission, cell_comment
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
+from workbook.classwork.gradebook import gradebook_rows, write_gradebook, write_moodle_import
+from workbook.classwork.grading import TOLERANCES, tolerance_for
+from workbook.classwork.messages import MESSAGES, PLURALS, count, flag_text, message, number
+from workbook.classwork.report import CellResult, SubmissionReport, format_report, format_summary
+from workbook.classwork.rubric import DEFAULT_RUBRIC, tidy_points
+from workbook.classwork.verify import check_submissions, verify_submissions
+from workbook.writing.i18n import LABELS
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 ROSTER = "id;jméno\n101;Jiří Nováček\n102;Eva Dvořáková\n103;Ondřej Žák\n"
@@ -85,7 +85,7 @@ def test_flags_are_said_in_czech():
     assert flag_text("their data were handed in by student 103 (Ondřej Žák) in x.xlsx",
                      "cs") == "jeho data odevzdal i student 103 (Ondřej Žák) v souboru x.xlsx"
     assert flag_text("no answers filled in", "en") == "no answers filled in"
-    from workbook.messages import skip_text
+    from workbook.classwork.messages import skip_text
 
     assert skip_text("the class's answer key", "cs") == "klíč správných odpovědí třídy"
     assert skip_text("an annotated copy written by verify --annotate", "cs") == (
@@ -196,7 +196,7 @@ def test_a_block_that_reports_points_and_a_new_status_slots_in():
     assert [b.name for b in blocks] == ["y_12", "L_12"]
     assert blocks[0].status == "consistent" and blocks[0].counts == {"consistent": 3}
     blocks[0].points, blocks[0].max_points = 6, 6
-    from workbook.report import _block_line
+    from workbook.classwork.report import _block_line
 
     assert _block_line(blocks[0], "en") == ("  consistent y_12 (Swing 12!E5:E7, 3 cells): "
                                             "3 consistent (consistent with your own values) "
@@ -309,7 +309,7 @@ def test_the_language_comes_from_the_manifest_and_lang_overrides_it(czech_class,
 
 def test_without_a_key_the_workbook_speaks_its_own_language(tmp_path):
     # The built workbook's sheet titles say its language (Parametry, Srovnání, Azimut).
-    from workbook.messages import workbook_language
+    from workbook.classwork.messages import workbook_language
 
     assert workbook_language(["Čti mě", LABELS["sheet.parameters"][1]]) == "cs"
     assert workbook_language(["Read me", "Parameters"]) == "en"
@@ -328,9 +328,9 @@ def test_annotated_copy_of_a_report_keeps_the_checked_sheet_in_english_by_defaul
 
 
 def test_the_equation_a_comment_cites_is_said_in_the_class_language():
-    from workbook.messages import equation_text
+    from workbook.classwork.messages import equation_text
 
-    # the ledger's references (workbook/sheets/*): as printed, corrected, sections, tables
+    # the ledger's references (workbook/writing/sheets/*): as printed, corrected, sections, tables
     assert equation_text("6.14 (printed)", "cs") == "rov. 6.14 ve vytištěném tvaru"
     assert equation_text("6.11 (corr.)", "cs") == "opravená rov. 6.11"
     assert equation_text("6.11 (corr.)") == "eq. 6.11 corrected"
@@ -360,7 +360,7 @@ def test_two_files_of_one_student_are_one_row_without_points_even_accepted(czech
 def test_a_rubric_block_of_several_names_is_one_line_with_its_rectangles():
     # metrics_24 = two metrics in K16:K17 and one in K19 (a gap), all graded as one block
     # of the rubric: one line, its cells as the rectangles they fill, the block's points.
-    from workbook.rubric import parse_rubric, score_blocks
+    from workbook.classwork.rubric import parse_rubric, score_blocks
 
     cells = [CellResult("total_error_24", 0, "total_error", "Swing 24", "K16", 1.0, 2.0, "wrong"),
              CellResult("variance_24", 0, "variance", "Swing 24", "K17", 1.0, 1.0, "right"),

@@ -19,7 +19,7 @@ from lxml import etree
 from openpyxl.utils.cell import range_boundaries
 
 from tests.ooxml import part_errors, xml_parts
-from workbook.cached import saved_values
+from workbook.writing.cached import saved_values
 
 pytestmark = pytest.mark.filterwarnings("ignore::UserWarning")
 KINDS = ("thesis-en", "thesis-cs", "exercise", "answer-key")

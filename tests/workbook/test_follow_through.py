@@ -21,13 +21,13 @@ from openpyxl.worksheet.formula import ArrayFormula
 
 from tests.conftest import ROOT
 from tests.workbook.test_end_to_end import fill_like_a_student
-from workbook.annotate import annotate_submission
-from workbook.classkey import load_key
-from workbook.classroom import make_class
-from workbook.followthrough import consistent_reason
+from workbook.classwork.annotate import annotate_submission
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
+from workbook.classwork.followthrough import consistent_reason
+from workbook.classwork.rubric import DEFAULT_RUBRIC
+from workbook.classwork.verify import verify_submission
 from workbook.recalc import recalculate
-from workbook.rubric import DEFAULT_RUBRIC
-from workbook.verify import verify_submission
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 ROSTER = "id,name\n101,Jiří Nováček\n102,Eva Dvořáková\n"

@@ -1,7 +1,7 @@
 """The formula evaluator as a third engine, and the ledger's dependency graph.
 
 Every ledger formula of the thesis workbook, of an exercise and of a class exercise is
-evaluated by `workbook.formulas` on the core's expected values of the cells it reads
+evaluated by `workbook.writing.formulas` on the core's expected values of the cells it reads
 (and the workbook's own given cells), and must give the core's expected value within
 the engine tolerance the LibreOffice cross-check uses (ENGINE_REL_TOL, ENGINE_ABS_TOL).
 """
@@ -17,9 +17,9 @@ from openpyxl.utils import get_column_letter, range_boundaries
 from compass.scenario import load_scenario
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT, THESIS_TEMPLATE
-from workbook.build import build_workbook
-from workbook.formulas import FormulaError, Ref, cell_value, evaluate, references
-from workbook.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL
+from workbook.writing.build import build_workbook
+from workbook.writing.formulas import FormulaError, Ref, cell_value, evaluate, references
+from workbook.writing.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 

@@ -1,7 +1,7 @@
 """Gnumeric, a second engine beside LibreOffice, recalculates the workbooks to the core's values.
 
 ``ssconvert --recalc`` (Gnumeric 1.12) evaluates every formula of the written file; each
-ledger cell must agree with the core within the engine tolerance (workbook.ledger:
+ledger cell must agree with the core within the engine tolerance (workbook.writing.ledger:
 1e-9 relative, 1e-12 absolute) and no cell may hold an error value.  The thesis workbooks
 are given to Gnumeric with every cached value poisoned (−999), so what is read back can
 only be Gnumeric's own arithmetic; the exercise is filled with the formulas a student
@@ -19,11 +19,11 @@ import pytest
 
 from tests.gnumeric import require_gnumeric
 from tests.workbook.test_end_to_end import fill_like_a_student
-from workbook.build import build_workbook, write_workbook
-from workbook.cached import ERROR_VALUES
-from workbook.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL, values_agree
 from workbook.recalc import find_ssconvert, recalculate_with_gnumeric
-from workbook.reproducible import save_workbook_reproducibly
+from workbook.writing.build import build_workbook, write_workbook
+from workbook.writing.cached import ERROR_VALUES
+from workbook.writing.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL, values_agree
+from workbook.writing.reproducible import save_workbook_reproducibly
 
 pytestmark = [pytest.mark.gnumeric, pytest.mark.filterwarnings("ignore::UserWarning")]
 POISON = -999.0
@@ -91,7 +91,7 @@ def test_no_cell_holds_an_error_value_in_gnumeric(gnumeric_results, kind):
 
 def test_gnumeric_reads_every_chart(workbook_kinds, tmp_path):
     # Gnumeric's reader drops a chart whose DrawingML prefixes are declared below the
-    # root element (as openpyxl writes them); workbook.parts declares them on the root.
+    # root element (as openpyxl writes them); workbook.writing.parts declares them on the root.
     require_gnumeric()
     source = workbook_kinds["thesis-en"].path
     charts = sum(len(ws._charts) for ws in openpyxl.load_workbook(source).worksheets)  # noqa: SLF001

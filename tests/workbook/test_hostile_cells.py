@@ -20,10 +20,10 @@ import pytest
 
 from tests.conftest import ROOT
 from tests.workbook import hostile
-from workbook.classkey import load_key
-from workbook.classroom import make_class
-from workbook.submission import named_cells, open_submission_values
-from workbook.verify import check_submissions, verify_submission
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
+from workbook.classwork.verify import check_submissions, verify_submission
+from workbook.reading.submission import named_cells, open_submission_values
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 # The bound for a cell at XFD1048576 or a whole-sheet name: 10 s and 500 MB.
@@ -90,7 +90,7 @@ def test_each_damaged_file_gets_exactly_its_outcome(correct, tmp_path, name):
         assert report.max_points == good_report.max_points
         assert report.count("right") == good_report.count("right") - lost
         # The rubric gives the damaged cell's block its points in proportion to its cells
-        # right (workbook.rubric.BlockScore.points); the report rounds to 2 decimals.
+        # right (workbook.classwork.rubric.BlockScore.points); the report rounds to 2 decimals.
         block = next(b for b in good_report.scores if target.name in b.names)
         per_cell = block.max_points / block.cells
         assert report.points == pytest.approx(good_report.points - lost * per_cell, abs=0.005)

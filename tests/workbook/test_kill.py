@@ -2,7 +2,7 @@
 
 The workers ask the kernel to kill them when their parent dies (Linux
 ``PR_SET_PDEATHSIG``), and no workbook is serialised through a scratch file in the
-temporary folder (``workbook.reproducible``), so nothing is left with expected values.
+temporary folder (``workbook.writing.reproducible``), so nothing is left with expected values.
 """
 
 from __future__ import annotations

@@ -18,11 +18,11 @@ from compass.scenario import load_scenario
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT, THESIS_TEMPLATE
 from tests.libreoffice import require_libreoffice
-from workbook.build import build_workbook, write_workbook
-from workbook.cached import saved_values
-from workbook.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL, values_agree
 from workbook.recalc import recalculate
-from workbook.reproducible import save_workbook_reproducibly
+from workbook.writing.build import build_workbook, write_workbook
+from workbook.writing.cached import saved_values
+from workbook.writing.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL, values_agree
+from workbook.writing.reproducible import save_workbook_reproducibly
 
 pytestmark = pytest.mark.libreoffice
 
@@ -150,7 +150,7 @@ def test_the_turn_sheet_recalculates_equal_to_the_core(recalculated, scenario):
     # compass.turn is checked against an independent rotation in tests/compass/test_turn.py;
     # here LibreOffice evaluates the sheet's own formulas to the same numbers.
     from compass.turn import turn_reading
-    from workbook.sheets.turn import TURN_BANK_DEG, TURN_HEADING_DEG
+    from workbook.writing.sheets.turn import TURN_BANK_DEG, TURN_HEADING_DEG
 
     built, _, wb = recalculated
     entries = [e for e in built.ledger if e.sheet == "Turn error"]

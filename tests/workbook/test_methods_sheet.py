@@ -1,4 +1,4 @@
-"""The Methods sheet (workbook.sheets.methods): formulas, ledger, LibreOffice cross-check.
+"""The Methods sheet (workbook.writing.sheets.methods): formulas, ledger, LibreOffice cross-check.
 
 The second engine is LibreOffice: it recalculates every formula of the sheet (the grid
 RMS and max are single-cell array formulas that make the 1° grid inside themselves) and
@@ -20,14 +20,14 @@ from compass.evaluation import compare_methods
 from compass.scenario import load_scenario
 from compass.solve import solve
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import SHEETS, build_workbook, with_sheet, write_workbook
 from workbook.errors import WorkbookError
-from workbook.i18n import label
-from workbook.layout import BuildContext
-from workbook.ledger import Ledger, values_agree
 from workbook.recalc import recalculate
-from workbook.sheets.comparison import build_comparison
-from workbook.sheets.methods import GRID_INDEX, SHEET_TITLE, build_methods
+from workbook.writing.build import SHEETS, build_workbook, with_sheet, write_workbook
+from workbook.writing.i18n import label
+from workbook.writing.layout import BuildContext
+from workbook.writing.ledger import Ledger, values_agree
+from workbook.writing.sheets.comparison import build_comparison
+from workbook.writing.sheets.methods import GRID_INDEX, SHEET_TITLE, build_methods
 
 HEADINGS = (24, 12, 8, 4)
 LIVE = ("harmonic", "chebyshev")

@@ -11,7 +11,7 @@ from openpyxl.utils.cell import range_boundaries
 
 from compass.scenario import load_scenario
 from tests.conftest import ROOT, THESIS_TEMPLATE
-from workbook.build import build_workbook, write_workbook
+from workbook.writing.build import build_workbook, write_workbook
 
 DOC = ROOT / "docs" / "workbook-names.md"
 SWING_COLUMNS = ("psi", "delta", "K", "y", "L", "dk", "dk2")
@@ -85,7 +85,7 @@ def solution_names() -> set[str]:
 def test_every_documented_core_name_exists(built, solution_names):
     # The doc must not promise names the workbooks lack (efficiency_printed_4 is
     # documented as absent for the interpolating swing). The Methods names exist in the
-    # solution only (workbook.build.SOLUTION_ONLY), the identity names in the exercise.
+    # solution only (workbook.writing.build.SOLUTION_ONLY), the identity names in the exercise.
     _, wb = built
     headings = built[0].results.scenario.swing.headings
     made = set(wb.defined_names) | solution_names

@@ -1,4 +1,4 @@
-"""The closed set of quantities (workbook/quantities.py) and the sheet specs that name them."""
+"""The closed set of quantities (workbook/writing/quantities.py) and the sheet specs that name them."""
 
 from __future__ import annotations
 
@@ -10,17 +10,23 @@ import pytest
 
 from compass.scenario import load_scenario
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import build_workbook
-from workbook.grading import TOLERANCES, Expectation, grade_value, quantity_kind, tolerance_for
-from workbook.quantities import QUANTITIES, TRENDLINE_DEGREE, quantity_named
-from workbook.rebuild import expectations_from_workbook, scenario_from_parameters
-from workbook.reproducible import workbook_bytes
-from workbook.sheets.parameters import PARAMETERS
-from workbook.sheets.swing import TABLE
+from workbook.classwork.grading import (
+    TOLERANCES,
+    Expectation,
+    grade_value,
+    quantity_kind,
+    tolerance_for,
+)
+from workbook.classwork.rebuild import expectations_from_workbook, scenario_from_parameters
+from workbook.writing.build import build_workbook
+from workbook.writing.quantities import QUANTITIES, TRENDLINE_DEGREE, quantity_named
+from workbook.writing.reproducible import workbook_bytes
+from workbook.writing.sheets.parameters import PARAMETERS
+from workbook.writing.sheets.swing import TABLE
 
 FLOOR_DEG = 1e-6
 """What a coefficient may add to the deviation curve anywhere on a swing and still be
-right (the floor workbook/grading.py documents)."""
+right (the floor workbook/classwork/grading.py documents)."""
 
 PSI_GRID_DEG = np.linspace(0.0, 360.0, 3601)
 """ψ over a whole swing, every 0.1°."""
@@ -127,8 +133,8 @@ def test_the_parameters_spec_reads_back_the_scenario_it_wrote(scenario, tmp_path
 def test_the_default_rubric_scores_every_metric_the_swing_sheet_writes():
     # The rubric lists the metric names itself (it must not import the sheet builders:
     # `compass-workbook --help` stays free of openpyxl); this keeps the two in step.
-    from workbook.rubric import DEFAULT_RUBRIC
-    from workbook.sheets.swing import METRICS
+    from workbook.classwork.rubric import DEFAULT_RUBRIC
+    from workbook.writing.sheets.swing import METRICS
 
     rule = next(r for r in DEFAULT_RUBRIC.rules if r.key == "metrics_{n}")
     assert rule.names == tuple(f"{m.stem}_{{n}}" for m in METRICS)

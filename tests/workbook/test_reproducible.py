@@ -17,7 +17,7 @@ from openpyxl.workbook.defined_name import DefinedName
 
 from workbook.errors import OutputExistsError, SourceDateEpochError
 from workbook.recalc import convert
-from workbook.reproducible import (
+from workbook.writing.reproducible import (
     DEFAULT_TIMESTAMP,
     reproducible_timestamp,
     save_workbook_reproducibly,
@@ -142,7 +142,7 @@ def test_worksheets_are_serialised_in_memory_as_openpyxl_would_write_them(
 
     from openpyxl.writer.excel import ExcelWriter
 
-    from workbook import reproducible
+    from workbook.writing import reproducible
 
     scratch = tmp_path / "tmp"
     scratch.mkdir()
@@ -166,7 +166,7 @@ def test_a_write_only_sheet_streams_into_memory_not_into_the_temporary_folder(
     # rows (expected values) must never sit in a scratch file a killed run leaves behind.
     import tempfile
 
-    from workbook.reproducible import in_memory_rows
+    from workbook.writing.reproducible import in_memory_rows
 
     scratch = tmp_path / "tmp"
     scratch.mkdir()

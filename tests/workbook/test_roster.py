@@ -9,9 +9,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from workbook.classwork.roster import parse_roster, read_roster
+from workbook.classwork.safe_paths import student_file_name, unique_paths
 from workbook.errors import RosterError
-from workbook.roster import parse_roster, read_roster
-from workbook.safe_paths import student_file_name, unique_paths
 
 CZECH_NAMES = ["Jiří Nováček", "Eva Dvořáková", "Šárka Žďárská", "Ondřej Čermák"]
 
@@ -74,7 +74,7 @@ def test_binary_missing_and_oversized_files_are_refused(tmp_path, monkeypatch):
     with pytest.raises(RosterError, match="is a folder; give the path of the roster CSV file"):
         read_roster(tmp_path)
     (tmp_path / "big.csv").write_text("id,name\n1,Eva\n", encoding="utf-8")
-    monkeypatch.setattr("workbook.roster._MAX_ROSTER_BYTES", 10)
+    monkeypatch.setattr("workbook.classwork.roster._MAX_ROSTER_BYTES", 10)
     with pytest.raises(RosterError, match="14 bytes is too large for the roster CSV file"):
         read_roster(tmp_path / "big.csv")
     (tmp_path / "bin.csv").write_bytes(b"PK\x03\x04\x00\x00")

@@ -9,8 +9,8 @@ import pytest
 from compass.errors import TemplateError
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT
-from workbook.build import build_workbook
-from workbook.rubric import DEFAULT_RUBRIC, load_rubric, parse_rubric, score_blocks
+from workbook.classwork.rubric import DEFAULT_RUBRIC, load_rubric, parse_rubric, score_blocks
+from workbook.writing.build import build_workbook
 
 
 def test_the_class_template_spells_out_the_default_of_100_points():

@@ -11,8 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from workbook.errors import UnsafePathError
-from workbook.safe_paths import (
+from workbook.classwork.safe_paths import (
     FALLBACK_STEM,
     MAX_STEM_LENGTH,
     WINDOWS_RESERVED,
@@ -21,6 +20,7 @@ from workbook.safe_paths import (
     student_file_name,
     unique_paths,
 )
+from workbook.errors import UnsafePathError
 
 SAFE = re.compile(r"[A-Za-z0-9_](?:[A-Za-z0-9_-]*[A-Za-z0-9_])?")
 

@@ -1,8 +1,8 @@
-"""Stamped exercises are the bytes the direct path writes (workbook.stamp, workbook.recording).
+"""Stamped exercises are the bytes the direct path writes (workbook.writing.stamp, workbook.writing.recording).
 
 The independent source is openpyxl itself: every stamped file is compared byte for byte
 with the same student's workbook built into an openpyxl Workbook and saved by
-`workbook.reproducible.workbook_bytes`.
+`workbook.writing.reproducible.workbook_bytes`.
 """
 
 from __future__ import annotations
@@ -14,11 +14,11 @@ from pathlib import Path
 import pytest
 
 from compass.variants import draw_variant, load_class_template
-from workbook.build import build_workbook
-from workbook.classroom import make_class
-from workbook.reproducible import workbook_bytes
-from workbook.stamp import ExerciseStamp
-from workbook.submission import fingerprint_of
+from workbook.classwork.classroom import make_class
+from workbook.reading.submission import fingerprint_of
+from workbook.writing.build import build_workbook
+from workbook.writing.reproducible import workbook_bytes
+from workbook.writing.stamp import ExerciseStamp
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "templates" / "class-exercise.toml"
@@ -167,7 +167,7 @@ def test_pending_points_are_written_as_openpyxl_writes_points():
     from openpyxl.workbook import Workbook
     from openpyxl.xml.functions import tostring
 
-    from workbook.recording import PendingPoints, _chart_xml
+    from workbook.writing.recording import PendingPoints, _chart_xml
 
     values = [0.0, -0.0, 1e-7, -2.5e-300, 1e16, 123456789.123456789, 1 / 3, 360.0, -45.0]
     ws = Workbook().active

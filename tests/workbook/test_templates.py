@@ -6,7 +6,7 @@ import pytest
 
 from compass.variants import load_template
 from tests.conftest import ROOT
-from workbook.build import build_workbook
+from workbook.writing.build import build_workbook
 
 TEMPLATES = sorted((ROOT / "templates").glob("*.toml"))
 

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from workbook.recalc import convert
-from workbook.textcells import MAX_CELL_CHARS, clean_text, is_text_cell, write_text
+from workbook.writing.textcells import MAX_CELL_CHARS, clean_text, is_text_cell, write_text
 
 HOSTILE = [
     "=1+1",

@@ -8,8 +8,8 @@ import pytest
 from compass.scenario import load_scenario
 from compass.turn import turn_reading
 from tests.conftest import THESIS_TEMPLATE
-from workbook.build import build_workbook, write_workbook
-from workbook.styles import ANSWER
+from workbook.writing.build import build_workbook, write_workbook
+from workbook.writing.styles import ANSWER
 
 
 @pytest.fixture(scope="module")

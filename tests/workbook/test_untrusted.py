@@ -11,8 +11,9 @@ import openpyxl.xml
 import pytest
 
 from tests.workbook import hostile
-from workbook import errors, untrusted
-from workbook.untrusted import ZipLimits, iter_open, open_untrusted_workbook
+from workbook import errors
+from workbook.reading import untrusted
+from workbook.reading.untrusted import ZipLimits, iter_open, open_untrusted_workbook
 
 # The good workbook's A1, written by hostile.make_good_xlsx.
 GOOD_VALUE = 42.0
@@ -164,7 +165,7 @@ def test_read_only_mode_is_checked_too(corpus: dict[str, Path]) -> None:
 def test_a_pdf_and_a_genuine_ods_are_named_for_what_they_are(tmp_path):
     # Students hand in the printout, or save in LibreOffice's own format.
     from workbook.errors import NotAZipError, OpenDocumentError
-    from workbook.untrusted import open_untrusted_workbook
+    from workbook.reading.untrusted import open_untrusted_workbook
 
     pdf = tmp_path / "ukol.pdf"
     pdf.write_bytes(b"%PDF-1.7\n%\xe2\xe3\xcf\xd3\n1 0 obj\n<<>>\nendobj\n")
@@ -184,7 +185,7 @@ def test_a_pdf_and_a_genuine_ods_are_named_for_what_they_are(tmp_path):
 _PROBE = """
 import sys
 {first}
-from workbook import untrusted
+from workbook.reading import untrusted
 from workbook.errors import UnsafeXmlParserError, XmlAttackError
 import openpyxl.xml
 untrusted._refuse_dtd = lambda *args: None  # the byte scan off: openpyxl's parser alone
@@ -223,5 +224,5 @@ def test_with_lxml_installed_untrusted_parts_still_go_through_defusedxml(tmp_pat
     # ... a program that imported openpyxl first (through lxml) is refused, never served ...
     assert _probe(laughs, "import openpyxl") == "refused True"
     # ... and the control: through lxml, without that refusal, defusedxml is bypassed.
-    bypass = "import openpyxl\nimport workbook.untrusted as u\nu.require_defused_xml = lambda: None"
+    bypass = "import openpyxl\nimport workbook.reading.untrusted as u\nu.require_defused_xml = lambda: None"
     assert _probe(laughs, bypass) == "opened True"

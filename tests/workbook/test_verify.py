@@ -1,7 +1,7 @@
 """verify: answers found by defined name, graded by tolerance, identity and broken files.
 
 These tests use a stand-in workbook (``synthetic.py``) with the real defined names but
-another layout, so they test the grading machinery whatever ``workbook.build`` lays
+another layout, so they test the grading machinery whatever ``workbook.writing.build`` lays
 out; ``test_end_to_end.py`` runs the real exercise through LibreOffice.
 """
 
@@ -18,14 +18,14 @@ import pytest
 
 from tests.conftest import ROOT
 from tests.workbook import hostile, synthetic
-from workbook.annotate import annotate_submission
-from workbook.classkey import load_key
-from workbook.classroom import make_class
-from workbook.gradebook import write_gradebook
-from workbook.grading import TOLERANCES, Expectation, grade_value, tolerance_for
-from workbook.report import show_value
-from workbook.rubric import DEFAULT_RUBRIC, tidy_points
-from workbook.verify import verify_submission, verify_submissions
+from workbook.classwork.annotate import annotate_submission
+from workbook.classwork.classkey import load_key
+from workbook.classwork.classroom import make_class
+from workbook.classwork.gradebook import write_gradebook
+from workbook.classwork.grading import TOLERANCES, Expectation, grade_value, tolerance_for
+from workbook.classwork.report import show_value
+from workbook.classwork.rubric import DEFAULT_RUBRIC, tidy_points
+from workbook.classwork.verify import verify_submission, verify_submissions
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 ROSTER = "id;jméno\n101;Jiří Nováček\n102;Eva Dvořáková\n103;=HYPERLINK(\"x\")\n"
@@ -104,7 +104,7 @@ def test_wrong_and_missing_cells_are_reported_with_reasons(klass, tmp_path):
     assert bad[("coef_8", 2)].reason.startswith("text 'abc'")
     assert bad[("total_error_24", 0)].reason == "empty"
     assert report.count("right") == len(report.cells) - 5
-    # The default rubric (workbook.rubric.DEFAULT_RUBRIC) shares a block's points among
+    # The default rubric (workbook.classwork.rubric.DEFAULT_RUBRIC) shares a block's points among
     # its cells: K / 25 cells, δk² / 13, the trendline / 7, the 4 metrics of the
     # synthetic layout / 4, L / 5 rows of the 4-heading swing.
     lost = (_points("K_{n}") / 25 + _points("dk2_{n}") / 13 + _points("trendline_{n}") / 7
@@ -202,9 +202,9 @@ def test_a_workbook_of_another_class_is_an_error_not_a_grade(klass, other_klass,
     assert report.status == "error" and report.cells == [] and report.points == 0
     assert report.error == (f"{path.name}: this workbook is from class seed 10 but the key "
                             "is for seed 9; use that class's manifest.json")
-    from workbook.classkey import match_student
+    from workbook.classwork.classkey import match_student
     from workbook.errors import ForeignClassError
-    from workbook.submission import open_submission_values, read_identity
+    from workbook.reading.submission import open_submission_values, read_identity
 
     values = open_submission_values(path)
     with pytest.raises(ForeignClassError):
@@ -422,7 +422,7 @@ def test_without_key_an_exercise_is_checked_against_the_core_from_its_own_data(k
 
 
 def test_report_says_a_block_in_one_line_and_a_lone_bad_cell_by_its_address():
-    from workbook.report import CellResult, SubmissionReport, format_report
+    from workbook.classwork.report import CellResult, SubmissionReport, format_report
 
     empty = [CellResult("K_24", i, "heading", "Swing 24", f"C{5 + i}", float(i), None,
                         "missing", "empty") for i in range(25)]
@@ -448,8 +448,8 @@ def test_report_says_a_block_in_one_line_and_a_lone_bad_cell_by_its_address():
 
 
 def test_comment_on_a_text_cell_says_so_once_and_never_the_expected_value():
-    from workbook.annotate import cell_comment
-    from workbook.report import CellResult
+    from workbook.classwork.annotate import cell_comment
+    from workbook.classwork.report import CellResult
 
     typed = CellResult("total_error_24", 0, "metric", "Swing 24", "K16", 0.070964767,
                        "0,07097", "missing", "text '0,07097', not a number", "6.11")
@@ -465,8 +465,8 @@ def test_comment_on_a_text_cell_says_so_once_and_never_the_expected_value():
 
 
 def test_only_full_marks_say_100_percent():
-    from workbook.gradebook import GradebookRow
-    from workbook.messages import percent
+    from workbook.classwork.gradebook import GradebookRow
+    from workbook.classwork.messages import percent
 
     assert percent(99.96) == "99.9" and percent(99.96, "cs") == "99,9"
     assert percent(100.0) == "100.0" and percent(99.44) == "99.4" and percent(3.571) == "3.6"

@@ -1,14 +1,14 @@
 """``compass-workbook build``: a template → the thesis workbook (.xlsx with live formulas).
 
-Calls `workbook.build.build_file`; prints the path written and the size of its ledger.
+Calls `workbook.writing.build.build_file`; prints the path written and the size of its ledger.
 """
 
 from __future__ import annotations
 
 import argparse
 
-from ..i18n import LANGUAGES
 from ..templates import DEFAULT_SCENARIO
+from ..writing.i18n import LANGUAGES
 
 __all__ = ["add_parser", "run"]
 
@@ -37,8 +37,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..build import build_file
     from ..templates import resolve
+    from ..writing.build import build_file
 
     template = resolve(args.template or DEFAULT_SCENARIO)
     path, built = build_file(template, args.output, lang=args.lang, force=args.force)

@@ -1,14 +1,14 @@
 """``compass-workbook class``: one exercise workbook per student, an answer key, a manifest.
 
-Calls `workbook.classroom.make_class` and prints what it wrote.
+Calls `workbook.classwork.classroom.make_class` and prints what it wrote.
 """
 
 from __future__ import annotations
 
 import argparse
 
-from ..i18n import LANGUAGES
 from ..templates import DEFAULT_CLASS
+from ..writing.i18n import LANGUAGES
 
 __all__ = ["add_parser", "run"]
 
@@ -44,7 +44,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..classroom import make_class
+    from ..classwork.classroom import make_class
     from ..templates import resolve
 
     result = make_class(args.roster, resolve(args.template), args.output, seed=args.seed,

@@ -1,6 +1,6 @@
 """``compass-workbook verify``: check students' saved workbooks, with or without a class key.
 
-Calls `workbook.verify.check_submissions` and prints one summary line per file (then
+Calls `workbook.classwork.verify.check_submissions` and prints one summary line per file (then
 one line per defined name that is not all right; ``--verbose``: every cell), a table of
 the class (per student: points, status) and a closing line, in the class's language;
 or with ``--json`` one JSON object.  Exit status 0 when every file could be read and
@@ -15,12 +15,12 @@ import re
 import sys
 from typing import TYPE_CHECKING
 
-from ..gradebook import GRADEBOOK_DELIMITERS
-from ..i18n import LANGUAGES
-from ..messages import message, skip_text
+from ..classwork.gradebook import GRADEBOOK_DELIMITERS
+from ..classwork.messages import message, skip_text
+from ..writing.i18n import LANGUAGES
 
 if TYPE_CHECKING:
-    from ..verify import VerifyRun
+    from ..classwork.verify import VerifyRun
 
 __all__ = ["add_parser", "run"]
 
@@ -95,8 +95,8 @@ def _printable(text: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..report import format_report, format_summary
-    from ..verify import check_submissions
+    from ..classwork.report import format_report, format_summary
+    from ..classwork.verify import check_submissions
 
     result = check_submissions(
         args.submissions, key=args.key, gradebook=args.gradebook, annotate=args.annotate,

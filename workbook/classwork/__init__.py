@@ -1,0 +1,1 @@
+"""Running and grading a class: exercises, key, verification, reports, gradebook."""

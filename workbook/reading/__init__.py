@@ -1,0 +1,1 @@
+"""Reading untrusted files: archive checks, the streaming cell reader, a submission's saved values."""

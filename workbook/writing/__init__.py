@@ -1,0 +1,1 @@
+"""Writing a workbook: the layout and its ledger, the sheet builders, reproducible and stamped bytes."""

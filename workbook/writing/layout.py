@@ -1,0 +1,328 @@
+"""Cell and ledger helpers: a formula is written and registered in one call.
+
+Every sheet builder works through a `Sheet`: `Sheet.formula` and `Sheet.array` write a
+formula (or, in exercise mode, leave an answer cell empty and marked) and add its
+`LedgerEntry` with the value the core expects, so the workbook and its ledger cannot
+drift apart; every formula it writes also records that value in `BuildContext.cached`,
+which the writer stores as the cell's cached value (`workbook.writing.cached`).  `BuildContext.define` creates workbook-scope defined names.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from copy import copy
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+from openpyxl.utils.cell import coordinate_to_tuple, get_column_letter, range_boundaries
+from openpyxl.workbook.defined_name import DefinedName
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.cell_range import CellRange
+from openpyxl.worksheet.formula import ArrayFormula
+from openpyxl.worksheet.worksheet import Worksheet
+
+from compass.solve import Results
+
+from . import styles
+from .i18n import equation_text, label
+from .ledger import Ledger, LedgerEntry
+from .quantities import QUANTITIES, quantity_named
+from .recording import RecordingWorkbook, RecordingWorksheet
+from .textcells import write_text
+
+__all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
+           "cell_ref"]
+
+MODES = ("solution", "exercise")
+
+ANSWER, GIVEN, COMPUTED = "answer", "given", "computed"
+ROLES = (ANSWER, GIVEN, COMPUTED)
+"""What a registered cell is to a student: an answer to fill in, given data (the
+measured δ), or computed (a check or cross-reference that keeps its formula)."""
+
+
+def absolute(ref: str) -> str:
+    """'B7' → '$B$7', 'B7:B31' → '$B$7:$B$31'."""
+    low_col, low_row, high_col, high_row = range_boundaries(ref)
+    first = f"${get_column_letter(low_col)}${low_row}"
+    if (low_col, low_row) == (high_col, high_row):
+        return first
+    return f"{first}:${get_column_letter(high_col)}${high_row}"
+
+
+def cell_ref(col: int, row: int) -> str:
+    """Column and row numbers (1-based) → 'B7'."""
+    return f"{get_column_letter(col)}{row}"
+
+
+_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
+"""'B7' → (7, 2), remembered: the builders address the same cells for every student."""
+
+
+_FLOATS = (float, np.floating)
+
+
+def _quoted(title: str) -> str:
+    return "'" + title.replace("'", "''") + "'"
+
+
+@dataclass
+class BuildContext:
+    """What every sheet builder needs: the workbook, the ledger, the core's results."""
+
+    workbook: Workbook
+    ledger: Ledger
+    results: Results
+    lang: str = "en"
+    mode: str = "solution"
+    identity: Mapping[str, str] | None = None
+    names: dict[str, str] = field(default_factory=dict)
+    """Defined name → its reference ('Swing 24'!$B$5:$B$29), in creation order."""
+    sheets: dict[str, Worksheet] = field(default_factory=dict)
+    """Sheet key ('swing_24') → worksheet."""
+    cached: dict[str, dict[str, object]] = field(default_factory=dict)
+    """Sheet title → cell → the core's value of the formula written there."""
+    _styles: dict = field(default_factory=dict, repr=False)
+    """(named style, number format) → the cell style array, applied by copy (fast)."""
+
+    def style(self, cell, style: str, number_format: str = "General") -> None:
+        """Give ``cell`` a named style and a number format, reusing a cached style array."""
+        key = (style, number_format)
+        cached = self._styles.get(key)
+        if cached is None:
+            cell.style = style
+            cell.number_format = number_format
+            self._styles[key] = copy(cell._style)  # noqa: SLF001
+        else:  # a recording's style is a tuple, which needs no copy
+            cell._style = cached if type(cached) is tuple else copy(cached)  # noqa: SLF001
+
+    @property
+    def exercise(self) -> bool:
+        return self.mode == "exercise"
+
+    def t(self, key: str, **values: object) -> str:
+        """The label ``key`` in the workbook's language, formatted with ``values``."""
+        return label(key, self.lang, **values)
+
+    def eq(self, equation: str) -> str:
+        """The reference beside a formula ('eq. 6.9', 'rov. 6.9') in the workbook's language."""
+        return equation_text(equation, self.lang)
+
+    def new_sheet(self, key: str, title: str) -> Sheet:
+        """Create the worksheet ``title`` (the first call reuses the default sheet)."""
+        wb = self.workbook
+        if not self.sheets and wb.worksheets and wb.worksheets[0].max_row == 1 \
+                and wb.worksheets[0]["A1"].value is None:
+            ws = wb.worksheets[0]
+            ws.title = title
+        else:
+            ws = wb.create_sheet(title)
+        self.sheets[key] = ws
+        return Sheet(self, ws)
+
+    def define(self, name: str, ws: Worksheet, ref: str, *, given: bool = False) -> str:
+        """Create the workbook-scope defined name ``name`` for ``ref`` on ``ws``; a
+        ``given`` one (data of the student's variant) is declared to the ledger."""
+        if given:
+            self.ledger.declare_given(name)
+        if name in self.names:
+            raise ValueError(f"defined name {name!r} is defined twice")
+        text = f"{_quoted(ws.title)}!{absolute(ref)}"
+        if isinstance(self.workbook, RecordingWorkbook):
+            self.workbook.record_name(name, text)  # no openpyxl object needed: it is logged
+        else:
+            self.workbook.defined_names[name] = DefinedName(name, attr_text=text)
+        self.names[name] = text
+        return text
+
+
+class Sheet:
+    """A worksheet of the build: writes labels, inputs and registered formulas."""
+
+    def __init__(self, ctx: BuildContext, ws: Worksheet) -> None:
+        self.ctx = ctx
+        self.ws = ws
+        self._cell = ws.cell  # a builder asks for thousands of cells
+
+    @property
+    def title(self) -> str:
+        return self.ws.title
+
+    def cell(self, ref: str):
+        """The cell at ``ref`` ('B7'), by row and column (cheaper than ``ws[ref]``)."""
+        return self._cell(*_coordinates(ref))
+
+    # -- plain cells -------------------------------------------------------------------
+    def text(self, ref: str, text: str, style: str | None = None):
+        cell = write_text(self._cell(*_coordinates(ref)), text)
+        if style:
+            quote = cell.quotePrefix
+            self.ctx.style(cell, style)
+            if quote:
+                cell.quotePrefix = True
+        return cell
+
+    def label(self, ref: str, key: str, style: str | None = styles.LABEL, **values: object):
+        return self.text(ref, self.ctx.t(key, **values), style)
+
+    def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
+        cell = self.cell(ref)
+        cell.value = float(value) if isinstance(value, _FLOATS) else value
+        self.ctx.style(cell, style, styles.FORMATS[kind])
+        return cell
+
+    def plain_formula(self, ref: str, formula: str, style: str = styles.FORMULA,
+                      kind: str = "general", cached: object = None):
+        """A formula that is not checked against the core (a cross-reference, a label);
+        give ``cached``, the value it shows, so that readers that do not calculate see it."""
+        cell = self.cell(ref)
+        cell.value = formula
+        if cached is not None:
+            self.cache(ref, cached)
+        self.ctx.style(cell, style, styles.FORMATS[kind])
+        return cell
+
+    # -- registered formulas -----------------------------------------------------------
+    def formula(self, ref: str, formula: str, expected: float | str, *, quantity: str,
+                equation: str = "", name: str = "", index: int = 0, role: str = ANSWER,
+                kind: str = "general") -> LedgerEntry:
+        """Write ``formula`` at ``ref`` and register its ledger entry.
+
+        ``role`` (`ROLES`) says what the cell is to a student: an ``'answer'`` stays
+        empty in an exercise (marked "fill in"); a ``'given'`` cell (the measured data)
+        holds its expected value there as a plain number; a ``'computed'`` one (a check,
+        a cross-reference) keeps its formula.  ``quantity`` is one of
+        `workbook.writing.quantities.QUANTITIES`.
+        """
+        ctx = self.ctx
+        title = self.ws.title
+        entry = self._entry(ref, name, index, formula, expected, quantity, equation, role, title)
+        ctx.ledger.add(entry)
+        if role == GIVEN and name:
+            ctx.ledger.declare_given(name)
+        cell = self._cell(*_coordinates(ref))
+        exercise = ctx.mode == "exercise"
+        if exercise and role == ANSWER:
+            style = styles.ANSWER
+        elif exercise and role == GIVEN:
+            cell.value = entry.expected
+            style = styles.GIVEN
+        else:
+            cell.value = formula
+            cached = ctx.cached.get(title)
+            if cached is None:
+                cached = ctx.cached[title] = {}
+            cached[ref] = entry.expected
+            style = styles.GIVEN if role == GIVEN else styles.FORMULA
+        ctx.style(cell, style, styles.FORMATS[kind])
+        return entry
+
+    def _entry(self, ref: str, name: str, index: int, formula: str, expected,
+               quantity: str, equation: str, role: str, title: str) -> LedgerEntry:
+        """The ledger entry of one cell (on the sheet ``title``), its role and quantity
+        checked."""
+        if role not in ROLES:
+            raise ValueError(f"{title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
+        if quantity not in QUANTITIES:
+            quantity_named(quantity)  # raises, naming the closed set
+        if type(expected) is not float:
+            expected = _plain(expected)
+        return LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
+                           role == ANSWER)
+
+    def cache(self, ref: str, value: object) -> None:
+        """Record ``value`` as the cached value of the formula at ``ref``."""
+        self.ctx.cached.setdefault(self.title, {})[ref] = value
+
+    def array(self, ref: str, formula: str, expected, *, quantity: str, equation: str = "",
+              name: str = "", role: str = ANSWER, kind: str = "general",
+              first_index: int = 0) -> list[LedgerEntry]:
+        """Write a legacy (CSE) array formula over ``ref`` and register every cell of it.
+
+        ``expected`` has the range's shape (rows × columns; a 1-D sequence fills a row or
+        a column).  Entries are indexed row by row from ``first_index``, as a defined name
+        over ``ref`` (or over a larger range ending with it) reads.  ``role`` is
+        ``'answer'`` or ``'computed'`` (`formula`); given data are no array formula.
+        """
+        if role == GIVEN:
+            raise ValueError(f"{self.title}!{ref}: an array formula is an answer or computed, "
+                             "not given data")
+        min_col, min_row, max_col, max_row = range_boundaries(ref)
+        rows, cols = max_row - min_row + 1, max_col - min_col + 1
+        values = np.asarray(expected, dtype=float).reshape(rows, cols)
+        entries = []
+        answer = role == ANSWER
+        written = not (self.ctx.exercise and answer)
+        for r in range(rows):
+            for c in range(cols):
+                address = cell_ref(min_col + c, min_row + r)
+                entry = self._entry(address, name, first_index + r * cols + c, formula,
+                                    float(values[r, c]), quantity, equation, role, self.title)
+                self.ctx.ledger.add(entry)
+                entries.append(entry)
+                if written:
+                    self.cache(address, entry.expected)
+                self.ctx.style(self.cell(address),
+                               styles.ANSWER if self.ctx.exercise and answer else styles.FORMULA,
+                               styles.FORMATS[kind])
+        if written:
+            self.ws[cell_ref(min_col, min_row)] = ArrayFormula(ref, formula)
+        return entries
+
+    def named_rows(self, row: int, rows: Sequence[tuple], columns: str = "ABEF") -> int:
+        """One registered scalar formula per row, each under its own defined name.
+
+        ``rows`` holds (label key, defined name, formula, expected, number kind, equation,
+        quantity); ``columns`` are the label, value, "eq. …" and name columns.  Returns
+        the next free row.
+        """
+        label_col, value_col, equation_col, name_col = columns
+        for key, name, formula, expected, kind, equation, quantity in rows:
+            self.label(f"{label_col}{row}", key)
+            self.formula(f"{value_col}{row}", formula, expected, quantity=quantity,
+                         equation=equation, name=name, kind=kind)
+            self.text(f"{equation_col}{row}", self.ctx.eq(equation), styles.EQUATION)
+            self.text(f"{name_col}{row}", name, styles.EQUATION)
+            self.ctx.define(name, self.ws, f"{value_col}{row}")
+            row += 1
+        return row
+
+    # -- layout ------------------------------------------------------------------------
+    def merge(self, ref: str) -> None:
+        """Merge ``ref`` (the cells keep their content; cheaper than ``merge_cells``,
+        which restyles every covered cell)."""
+        if isinstance(self.ws, RecordingWorksheet):
+            self.ws.record_merge(ref)
+        else:
+            self.ws.merged_cells.add(CellRange(ref))
+
+    def header(self, row: int, first_col: int, labels: Sequence[str]) -> None:
+        for offset, text in enumerate(labels):
+            self.text(cell_ref(first_col + offset, row), text, styles.HEADER)
+
+    def widths(self, widths: Mapping[str, float]) -> None:
+        for column, width in widths.items():
+            self.ws.column_dimensions[column].width = width
+
+    def page(self, print_area: str, *, landscape: bool = True, freeze: str | None = None,
+             fit_height: int = 0) -> None:
+        """Print setup: A4, landscape, fit to one page wide; frozen panes."""
+        ws = self.ws
+        ws.print_area = print_area
+        ws.page_setup.paperSize = ws.PAPERSIZE_A4
+        ws.page_setup.orientation = "landscape" if landscape else "portrait"
+        ws.page_setup.fitToWidth = 1
+        ws.page_setup.fitToHeight = fit_height
+        ws.sheet_properties.pageSetUpPr.fitToPage = True
+        ws.page_margins.left = ws.page_margins.right = 0.5
+        ws.page_margins.top = ws.page_margins.bottom = 0.6
+        ws.print_options.horizontalCentered = True
+        ws.oddFooter.center.text = "&A — &P / &N"
+        if freeze:
+            ws.freeze_panes = freeze
+            ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
+
+
+def _plain(value: float | str | np.floating) -> float | str:
+    return value if isinstance(value, str) else float(value)

@@ -1,0 +1,63 @@
+"""Repairs to XML parts openpyxl writes, for the OOXML schema and for other readers.
+
+* openpyxl models a chart's trendline name as an attribute, ``<c:trendline name="…">``;
+  the schema (ISO/IEC 29500-4:2016, CT_Trendline) has it as the first child element,
+  ``<c:trendline><c:name>…</c:name>``.  `fix_chart_part` moves it there.
+* openpyxl declares the DrawingML namespaces (``xmlns:a``, ``xmlns:c``, ``xmlns:r``) on
+  each element that uses them, deep inside the drawing and chart parts.  That is valid
+  XML, but Gnumeric's reader only knows prefixes declared on the root element and drops
+  every chart ("Unexpected element 'a:graphic'").  `hoist_namespaces` declares them
+  once, on the root; the documents are the same XML.
+
+The other chart errors openpyxl would write are avoided where the chart is made
+(`workbook.writing.sheets.charts`).
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["CHART_PART", "DRAWING_PART", "fix_chart_part", "fix_drawing_part",
+           "hoist_namespaces"]
+
+CHART_PART = re.compile(r"xl/charts/chart[0-9]+\.xml")
+"""The zip member name of a chart part."""
+
+DRAWING_PART = re.compile(r"xl/drawings/drawing[0-9]+\.xml")
+"""The zip member name of a drawing part (the anchors of a sheet's charts)."""
+
+_NAMED_TRENDLINE = re.compile(r'<((?:[A-Za-z0-9_]+:)?)trendline name="([^"]*)">')
+_PREFIX_DECLARATION = re.compile(r' xmlns:([A-Za-z0-9_]+)="([^"]*)"')
+_ROOT_NAME = re.compile(r"<(?![?!])[^\s>/]+")
+
+
+def hoist_namespaces(xml: str) -> str:
+    """``xml`` with every prefixed namespace declaration moved to the root element.
+
+    Left as it is when one prefix stands for two namespaces (hoisting would change it).
+    """
+    declared: dict[str, str] = {}
+    for prefix, uri in _PREFIX_DECLARATION.findall(xml):
+        if declared.setdefault(prefix, uri) != uri:
+            return xml
+    if not declared:
+        return xml
+    body = _PREFIX_DECLARATION.sub("", xml)
+    root = _ROOT_NAME.search(body)
+    if root is None:
+        return xml
+    declarations = "".join(f' xmlns:{p}="{u}"' for p, u in declared.items())
+    return body[:root.end()] + declarations + body[root.end():]
+
+
+def fix_chart_part(xml: str) -> str:
+    """The chart part ``xml`` with each trendline's name as the schema's element and its
+    namespaces declared on the root."""
+    named = _NAMED_TRENDLINE.sub(
+        lambda m: f"<{m.group(1)}trendline><{m.group(1)}name>{m.group(2)}</{m.group(1)}name>", xml)
+    return hoist_namespaces(named)
+
+
+def fix_drawing_part(xml: str) -> str:
+    """The drawing part ``xml`` with its namespaces declared on the root."""
+    return hoist_namespaces(xml)

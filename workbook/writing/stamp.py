@@ -1,0 +1,317 @@
+"""Write a class's exercise once, then stamp each student's values into its bytes.
+
+Every exercise of a class has the same sheets, styles, formulas, charts and defined
+names; only cell values and the identity differ.  `ExerciseStamp` takes one exercise
+as openpyxl wrote it (its bytes) together with the recording of the same build
+(`workbook.writing.recording`).  For another student, the builders run once more against a
+recording workbook (no openpyxl cells, no serialisation), and `ExerciseStamp.stamp`
+splices each cell whose value or cached value differs from the first exercise's into
+the first exercise's sheet parts as the archive holds them: the cell's element as
+openpyxl wrote it, with the student's value, made what
+`workbook.writing.reproducible.finished_part` makes it (`workbook.writing.cached.cached_cell`; a cached
+value of the same type only changes its text).  The charts come from the recording
+(`workbook.writing.recording`), the document properties are written with openpyxl's own code and
+finished the same way, and the parts are zipped as `workbook.writing.reproducible` does, a part
+no student changes with the first exercise's compressed bytes: the same bytes the direct
+path would write (``tests/workbook/test_stamp.py`` compares them for several students).
+
+A student whose workbook would differ in anything but cell values (another layout, a
+cell in another style, a value of another type) gets ``None`` and is built the direct
+way; so does every student when the first exercise's own cells cannot be reproduced
+by splicing (``ExerciseStamp.usable`` is False, with the reason).
+"""
+
+from __future__ import annotations
+
+import io
+import re
+import zipfile
+from dataclasses import dataclass
+from operator import attrgetter
+from typing import NamedTuple
+
+from openpyxl.compat import safe_string
+from openpyxl.utils.cell import get_column_letter
+from openpyxl.xml.functions import tostring
+
+from .cached import CachedValues, cached_cell, cached_form
+from .recording import CellRecord, RecordingWorkbook, same_value
+from .reproducible import (  # the zip writer and the part finishing of the direct path
+    _FixedTimeZip,
+    clean_properties,
+    deflated,
+    finished_part,
+    sheet_values,
+    stamp_properties,
+    workbook_bytes,
+)
+
+__all__ = ["ExerciseStamp"]
+
+_CELL = re.compile(rb'<c r="([A-Z]+[0-9]+)"[^>]*?(?:/>|>(.*?)</c>)', re.DOTALL)
+_NUMBER = re.compile(rb"<v>([^<]*)</v>")
+_TEXT = re.compile(rb"<t(?: [^>]*)?>(.*?)</t>|<t(?: [^>]*)?/>", re.DOTALL)
+_VALUE_END = b"</v></c>"
+_CUSTOM = "docProps/custom.xml"
+_CORE = "docProps/core.xml"
+
+
+def _escape(text: str) -> bytes:
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").encode()
+
+
+def _text_element(text: str) -> bytes:
+    # openpyxl.xml.functions.whitespace: keep leading/trailing spaces of a non-blank text.
+    stripped = text.strip()
+    preserve = b' xml:space="preserve"' if stripped and stripped != text else b""
+    return b"<t" + preserve + b">" + _escape(text) + b"</t>"
+
+
+def _splice(element: bytes, data_type: str, value: object) -> bytes | None:
+    """``element`` (one ``<c>`` as openpyxl wrote it) holding ``value`` instead."""
+    if data_type == "n":
+        found = _NUMBER.search(element)
+        if found is None:
+            return None
+        return element[:found.start(1)] + safe_string(value).encode() + element[found.end(1):]
+    if data_type == "s":
+        found = _TEXT.search(element)
+        if found is None:
+            return None
+        return element[:found.start()] + _text_element(str(value)) + element[found.end():]
+    return None
+
+
+class _Cell(NamedTuple):
+    """One cell of the first exercise, as the builders wrote it and as its part holds it."""
+
+    value: object
+    cached: object
+    """Its formula's cached value, or None."""
+    address: str
+    raw: bytes
+    """Its ``<c>`` element as openpyxl wrote it."""
+    span: tuple[int, int]
+    """The byte span of its element in the finished part."""
+    formula: tuple[str, bytes] | None
+    """For a formula cell with a cached value: (the value's type attribute, its finished
+    element up to the value's text): another value of that type is written by appending
+    its text and ``</v></c>`` (`workbook.writing.cached`)."""
+
+
+@dataclass
+class _Sheet:
+    """One sheet of the first exercise: its title, its part as the archive holds it, and
+    its cells, in the order the builders made them."""
+
+    title: str
+    part: str
+    finished: bytes
+    """The part as the archive holds it (`finished_part`, the cached values in it)."""
+    keys: list[tuple[int, int]]
+    signatures: list[tuple]
+    cells: list[_Cell]
+    looks: list[tuple]
+    """`_LOOK` of each cell: its signature, when no cell has another attribute set."""
+    plain: bool
+    """Whether no cell has another attribute set (`CellRecord.signature`'s ``extra``)."""
+    values: list
+    cached: dict[str, object]
+    """Address → its formula's cached value."""
+    index: dict[str, int]
+    """Address → the cell's position in `cells`."""
+
+
+_LOOK = attrgetter("data_type", "style", "number_format", "quotePrefix")
+_VALUE = attrgetter("_value")
+_PLAIN_SIZE = len(CellRecord._KNOWN)  # noqa: SLF001
+"""The attributes of a record with nothing else set."""
+
+
+def _is_plain(records: list) -> bool:
+    return set(map(len, map(vars, records))) <= {_PLAIN_SIZE}
+
+
+def _address(key: tuple[int, int]) -> str:
+    return f"{get_column_letter(key[1])}{key[0]}"
+
+
+def _elements(xml: bytes) -> dict[str, tuple[int, int]]:
+    return {m.group(1).decode(): m.span() for m in _CELL.finditer(xml)}
+
+
+def _finished_cell(element: bytes, cached: object) -> bytes | None:
+    """A cell's element as `finished_part` makes it: its cached value filled in."""
+    if cached is None:
+        return element
+    finished = cached_cell(element.decode("utf-8"), cached)
+    return None if finished is None else finished.encode("utf-8")
+
+
+def _document_parts(recording: RecordingWorkbook) -> dict[str, bytes]:
+    """The parts written from the recording's own openpyxl objects, as ExcelWriter
+    writes them: the charts, the core and the custom document properties."""
+    charts = [xml for ws in recording.worksheets for xml in ws.charts]
+    parts = {f"xl/charts/chart{k}.xml": xml for k, xml in enumerate(charts, start=1)}
+    stamp_properties(recording.properties)
+    clean_properties(recording)
+    parts[_CORE] = tostring(recording.properties.to_tree())
+    if len(recording.custom_doc_props) >= 1:
+        parts[_CUSTOM] = tostring(recording.custom_doc_props.to_tree())
+    return parts
+
+
+class ExerciseStamp:
+    """One exercise's parts and recording, ready to be stamped with other students' values.
+
+    ``workbook`` is the first exercise built into an openpyxl workbook, ``cached`` its
+    cached values (`workbook.writing.build.BuiltWorkbook.cached`), ``recording`` the same build
+    into a `RecordingWorkbook`.  Holds plain data only (it is sent to worker processes).
+    """
+
+    def __init__(self, workbook, cached: CachedValues | None,
+                 recording: RecordingWorkbook) -> None:
+        self.usable = True
+        self.reason = ""
+        raw: dict[str, bytes] = {}
+        data = workbook_bytes(workbook, cached=cached, raw=raw)
+        with zipfile.ZipFile(io.BytesIO(data)) as archive:
+            self._date_time = archive.infolist()[0].date_time
+        self._names = list(raw)
+        self._parts = raw  # as openpyxl wrote them, before `finished_part`
+        # Every part as the first exercise's archive holds it, compressed once: a student's
+        # part that is the same bytes goes in as it is.
+        values = sheet_values(recording.worksheets, cached)
+        finished = {name: finished_part(name, xml, values) for name, xml in raw.items()}
+        self._deflated = {name: deflated(xml) for name, xml in finished.items()}
+        self._log = list(recording.log)
+        self._sheets: list[_Sheet] = []
+        for number, ws in enumerate(recording.worksheets, start=1):
+            part = f"xl/worksheets/sheet{number}.xml"
+            if part not in raw:
+                self._refuse(f"no part {part} for sheet {ws.title!r}")
+                return
+            sheet = self._sheet(ws, part, raw[part], finished[part],
+                                (cached or {}).get(ws.title, {}))
+            if sheet is None:
+                return
+            self._sheets.append(sheet)
+        for name, xml in _document_parts(recording).items():
+            if self.usable and xml != self._parts.get(name):
+                self._refuse(f"its part {name} is not reproduced")
+        self._documents = {name for name in self._parts
+                           if name.startswith("xl/charts/chart") or name in (_CORE, _CUSTOM)}
+
+    def _refuse(self, reason: str) -> None:
+        self.usable, self.reason = False, reason
+
+    def _sheet(self, ws, part: str, raw: bytes, finished: bytes, cached) -> _Sheet | None:
+        """The sheet ``ws`` of the first exercise; None (and refused) unless splicing its
+        own values back into its cells gives its own bytes."""
+        addresses = [_address(key) for key in ws.cells]
+        in_raw, in_finished = _elements(raw), _elements(finished)
+        if set(addresses) != in_raw.keys() or in_raw.keys() != in_finished.keys():
+            self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
+            return None
+        cells = []
+        for address, cell in zip(addresses, ws.cells.values(), strict=True):
+            start, end = in_raw[address]
+            element = raw[start:end]
+            span = in_finished[address]
+            done = finished[span[0]:span[1]]
+            value, data_type, own_cached = cell.value, cell.data_type, cached.get(address)
+            if value is not None and data_type in ("n", "s") \
+                    and _splice(element, data_type, value) != element:
+                self._refuse(f"{ws.title}!{address} is not reproduced by splicing")
+                return None
+            if _finished_cell(element, own_cached) != done:
+                self._refuse(f"{ws.title}!{address} is not reproduced with its cached value")
+                return None
+            form = cached_form(own_cached) if own_cached is not None else None
+            formula = (form[0], done[:done.rindex(b"<v>") + 3]) \
+                if form is not None and done != element and done.endswith(_VALUE_END) else None
+            cells.append(_Cell(value, own_cached, address, element, span, formula))
+        records = list(ws.cells.values())
+        return _Sheet(ws.title, part, finished, list(ws.cells),
+                      [record.signature() for record in records], cells,
+                      list(map(_LOOK, records)), _is_plain(records), list(map(_VALUE, records)),
+                      {cell.address: cell.cached for cell in cells if cell.cached is not None},
+                      {cell.address: i for i, cell in enumerate(cells)})
+
+    def stamp(self, recording: RecordingWorkbook, cached: CachedValues | None) -> bytes | None:
+        """The bytes of the workbook ``recording`` describes with the cached values
+        ``cached``, or None when it differs from the first exercise in more than cell
+        values, chart data and document properties."""
+        if not self.usable or recording.log != self._log \
+                or len(recording.worksheets) != len(self._sheets):
+            return None
+        parts: dict[str, bytes] = {}
+        for ws, sheet in zip(recording.worksheets, self._sheets, strict=True):
+            records = list(ws.cells.values())
+            if ws.title != sheet.title or list(ws.cells) != sheet.keys:
+                return None
+            # The signatures compared at C speed when no cell has another attribute
+            # (then a cell's value turning empty or filled is refused below), else exactly.
+            looks_alike = sheet.plain and list(map(_LOOK, records)) == sheet.looks \
+                and _is_plain(records)
+            if not looks_alike \
+                    and [record.signature() for record in records] != sheet.signatures:
+                return None
+            values = (cached or {}).get(ws.title) or {}
+            now_values = list(map(_VALUE, records))
+            # Which cells may differ: a value that is not the same object and does not
+            # compare equal (then `same_value` decides), or a cached value that differs.
+            changed = {i for i, (a, b) in enumerate(zip(now_values, sheet.values, strict=True))
+                       if a is not b and (a != b or not same_value(a, b))}
+            index = sheet.index
+            for address in values.keys() | sheet.cached.keys():
+                now_cached, before_cached = values.get(address), sheet.cached.get(address)
+                if now_cached is not before_cached and address in index \
+                        and not same_value(now_cached, before_cached):
+                    changed.add(index[address])
+            edits = []
+            for i in changed:
+                record = records[i]
+                before, before_cached, address, raw, span, formula = sheet.cells[i]
+                now_cached = values.get(address)
+                value = now_values[i]
+                same = value is before or same_value(value, before)
+                if same and (now_cached is before_cached or same_value(now_cached, before_cached)):
+                    continue
+                if looks_alike and (value is None) != (before is None):
+                    return None  # the signature's data type, which an empty cell has not
+                form = None if formula is None or now_cached is None or not same \
+                    else cached_form(now_cached)
+                if form is not None and form[0] == formula[0]:  # only the cached text changes
+                    edits.append((span, formula[1] + form[1].encode() + _VALUE_END))
+                    continue
+                element = raw if same else _splice(raw, record.data_type, value)
+                element = None if element is None else _finished_cell(element, now_cached)
+                if element is None:
+                    return None
+                edits.append((span, element))
+            if edits:
+                parts[sheet.part] = _apply(sheet.finished, edits)
+        documents = _document_parts(recording)
+        if documents.keys() != self._documents:
+            return None
+        for name, xml in documents.items():
+            if xml != self._parts[name]:
+                parts[name] = finished_part(name, xml, {})
+        out = io.BytesIO()
+        with _FixedTimeZip(out, self._date_time) as archive:
+            for name in self._names:
+                if name in parts:
+                    archive.add_finished(name, parts[name])
+                else:
+                    archive.add_deflated(name, self._deflated[name])
+        return out.getvalue()
+
+
+def _apply(xml: bytes, edits: list[tuple[tuple[int, int], bytes]]) -> bytes:
+    pieces, at = [], 0
+    for (start, end), element in sorted(edits):
+        pieces += [xml[at:start], element]
+        at = end
+    pieces.append(xml[at:])
+    return b"".join(pieces)
