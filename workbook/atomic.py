@@ -19,6 +19,7 @@ from pathlib import Path
 from .errors import OutputExistsError, OutputFolderError, OutputWriteError
 
 __all__ = [
+    "make_output_folder",
     "check_output_free",
     "atomic_write",
     "atomic_write_bytes",
@@ -29,6 +30,28 @@ __all__ = [
 _UMASK = os.umask(0o022)
 os.umask(_UMASK)
 _FILE_MODE = 0o666 & ~_UMASK
+
+
+def make_output_folder(folder: str | Path, what: str = "an output folder") -> Path:
+    """``folder``, created if missing; its parent must exist (a typo in a path makes no
+    tree of folders).
+
+    Raises
+    ------
+    OutputFolderError
+        If ``folder`` is a file, its parent does not exist, or it cannot be created.
+    """
+    out = Path(folder)
+    if out.exists() and not out.is_dir():
+        raise OutputFolderError(f"{out}: exists and is not a folder; choose {what}")
+    if not out.parent.is_dir():
+        raise OutputFolderError(f"{out}: the folder {str(out.parent)!r} does not exist; create it")
+    try:
+        out.mkdir(exist_ok=True)
+    except OSError as exc:
+        raise OutputFolderError(f"{out}: cannot create the folder ({exc.strerror}); choose a "
+                                "folder you may write to") from None
+    return out
 
 
 def check_output_free(paths: str | Path | Iterable[str | Path], *, force: bool = False) -> None:

@@ -218,11 +218,16 @@ def test_results_are_kept_when_an_annotated_copy_cannot_be_written(tmp_path, cap
     out, err = capsys.readouterr()
     assert "1-Jiri-Novacek.xlsx: 1 Jiří Nováček: 100/100 points" in out
     assert grades.is_file() and "--annotate-dir DIR" in err
-    copies = tmp_path / "copies"
-    copies.mkdir()
+    copies = tmp_path / "copies"  # not there yet: created, as `class -o` creates its folder
     assert main(["verify", str(sub), "--key", str(folder), "--annotate-dir", str(copies),
                  "--quiet"]) == 0
     assert (copies / "1-Jiri-Novacek-checked.xlsx").is_file()
+    nowhere = tmp_path / "no-such-parent" / "copies"
+    assert main(["verify", str(sub), "--key", str(folder), "--annotate-dir", str(nowhere),
+                 "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "does not exist; create it" in err
+    assert not nowhere.parent.exists()
 
 
 def test_the_gradebook_failing_keeps_the_reports(tmp_path, capsys, monkeypatch):

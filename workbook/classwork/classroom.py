@@ -38,7 +38,6 @@ from ..errors import (
     ChangedClassFileError,
     ClassSeedMismatchError,
     OutputExistsError,
-    OutputFolderError,
     WorkbookError,
 )
 from ..reading.submission import data_fingerprint, fingerprint_of
@@ -302,6 +301,7 @@ def make_class(
     RosterError, TemplateError, OutputExistsError, OutputFolderError,
     ClassSeedMismatchError, ChangedClassFileError
     """
+    from ..atomic import make_output_folder
     from ..parallel import process_map
     from ..progress import Progress
     from .safe_paths import student_file_name, unique_paths
@@ -311,16 +311,7 @@ def make_class(
     class_template: ClassTemplate = load_class_template(template_path)
     rubric = load_rubric(template_path)  # a bad [rubric] is refused before anything is written
     class_seed = class_template.seed if seed is None else int(seed)
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise OutputFolderError(f"{out}: exists and is not a folder; choose an output folder")
-    if not out.parent.is_dir():
-        raise OutputFolderError(f"{out}: the folder {str(out.parent)!r} does not exist; create it")
-    try:
-        out.mkdir(exist_ok=True)
-    except OSError as exc:
-        raise OutputFolderError(f"{out}: cannot create the folder ({exc.strerror}); choose a "
-                                "folder you may write to") from None
+    out = make_output_folder(out_dir)
 
     stems = [student_file_name(s.id, s.name, suffix="") for s in students]
     # Keep the class's own files free: a student called "manifest" gets "manifest-2".

@@ -28,7 +28,7 @@ from pathlib import Path
 from openpyxl.cell.cell import Cell
 from openpyxl.workbook.workbook import Workbook
 
-from ..atomic import check_output_free
+from ..atomic import check_output_free, make_output_folder
 from ..errors import (
     LibreOfficeError,
     OutputExistsError,
@@ -456,12 +456,11 @@ def check_submissions(paths: Sequence[str | Path], *, key: str | Path | None = N
     paths = [p for p, why in reasons if not why]
     folder = Path(annotate_dir) if annotate_dir is not None else None
     annotate = annotate or folder is not None
-    if folder is not None and not folder.is_dir():
-        raise OutputFolderError(f"{folder}: the folder for annotated copies does not exist; "
-                                "create it first")
     for output in (gradebook, moodle):
         if output is not None:
             check_output_free(output, force=force)
+    if folder is not None:
+        make_output_folder(folder, "a folder for the annotated copies")
     if annotate:
         check_output_free([checked_copy_path(p, folder) for p in paths], force=force)
     reports = verify_submissions(paths, class_key, recalc=recalc, quiet=quiet)

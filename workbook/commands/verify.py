@@ -69,8 +69,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                              "cells red and missing ones yellow, with comments saying why "
                              "(never the expected value)")
     parser.add_argument("--annotate-dir", metavar="DIR",
-                        help="write the annotated copies into DIR instead of beside the "
-                             "submissions (a read-only folder); implies --annotate")
+                        help="write the annotated copies into DIR (created if missing) instead "
+                             "of beside the submissions (a read-only folder); implies --annotate")
     parser.add_argument("--force", action="store_true",
                         help="overwrite an existing gradebook or annotated copy")
     parser.add_argument("--no-recalc", action="store_true",
