@@ -115,6 +115,17 @@ def _bank(bank_deg: float) -> float:
     return bank
 
 
+def _in_the_turn(bank: float, gravity: float) -> tuple:
+    """What the bank alone sets: the apparent gravity in the level frame, the body-from-level
+    matrix, the accelerations the sensors measure, and the pitch and roll the DDU derives."""
+    level = np.array([0.0, -gravity * math.tan(math.radians(bank)), gravity])
+    body_from_level = attitude.earth2body_matrix(0.0, bank)
+    acceleration = body_from_level @ level
+    pitch = attitude.pitch_deg(float(acceleration[0]), gravity)
+    roll = attitude.roll_deg(float(acceleration[0]), float(acceleration[1]), gravity)
+    return level, body_from_level, acceleration, pitch, roll
+
+
 def turn_reading(bank_deg: float, heading_deg: float, inclination_deg: float,
                  total: float = 1.0, g: float = attitude.STANDARD_GRAVITY) -> TurnReading:
     """What the tilt-compensated compass of section 4.2.4 reads in a coordinated turn.
@@ -141,11 +152,7 @@ def turn_reading(bank_deg: float, heading_deg: float, inclination_deg: float,
     psi = finite_scalar("heading", heading_deg)
     incl = finite_scalar("inclination", inclination_deg)
     gravity = finite_scalar("g", g)
-    level = np.array([0.0, -gravity * math.tan(math.radians(bank)), gravity])
-    body_from_level = attitude.earth2body_matrix(0.0, bank)
-    acceleration = body_from_level @ level
-    pitch = attitude.pitch_deg(float(acceleration[0]), gravity)
-    roll = attitude.roll_deg(float(acceleration[0]), float(acceleration[1]), gravity)
+    level, body_from_level, acceleration, pitch, roll = _in_the_turn(bank, gravity)
     b_body = body_from_level @ attitude.heading_matrix(psi) @ earth_field_vector(total, incl)
     levelled = heading.levelled_field(b_body, pitch, roll)
     reading = heading.heading_from_levelled_deg(levelled)
@@ -169,11 +176,7 @@ def turn_table(bank_deg: float, headings_deg, inclination_deg: float, total: flo
     headings = finite_array("headings", headings_deg).ravel()
     incl = finite_scalar("inclination", inclination_deg)
     gravity = finite_scalar("g", g)
-    level = np.array([0.0, -gravity * math.tan(math.radians(bank)), gravity])
-    body_from_level = attitude.earth2body_matrix(0.0, bank)
-    acceleration = body_from_level @ level
-    pitch = attitude.pitch_deg(float(acceleration[0]), gravity)
-    roll = attitude.roll_deg(float(acceleration[0]), float(acceleration[1]), gravity)
+    _, body_from_level, _, pitch, roll = _in_the_turn(bank, gravity)
     levelling = attitude.body2earth_matrix(pitch, roll)  # heading.levelled_field's C
     field = earth_field_vector(total, incl)
     readings, errors = [], []
