@@ -16,7 +16,7 @@ from types import SimpleNamespace
 import openpyxl
 import pytest
 
-from workbook.classwork.answer_key import FROZEN_AT, SHEET_TITLE, AnswerKey
+from workbook.classwork.answer_key import COLUMN_WIDTHS, FROZEN_AT, SHEET_TITLE, AnswerKey
 from workbook.writing.reproducible import in_memory_rows, workbook_bytes
 from workbook.writing.textcells import write_text
 
@@ -52,6 +52,8 @@ def _openpyxl_key(rows) -> bytes:
     wb = openpyxl.Workbook(write_only=True)
     ws = wb.create_sheet(SHEET_TITLE)
     ws.freeze_panes = FROZEN_AT
+    for column, width in COLUMN_WIDTHS.items():
+        ws.column_dimensions[column].width = width
     in_memory_rows(ws)
 
     def text(value, bold=False):
@@ -95,6 +97,7 @@ def test_the_key_reads_back_with_its_values_text_and_frozen_panes(tmp_path):
         key.add(member, expected)
     ws = openpyxl.load_workbook(key.save(tmp_path / "k.xlsx"))[SHEET_TITLE]
     assert ws.freeze_panes == "E4"
+    assert {c: ws.column_dimensions[c].width for c in "ABCD"} == {"A": 10, "B": 26, "C": 30, "D": 18}
     assert [c.value for c in ws[1]][:5] == ["id", "name", "file", "variant_id", "K_24[0]"]
     assert ws["A1"].font.b and not ws["A4"].font.b
     for r, (member, expected) in enumerate(rows, 4):

@@ -21,10 +21,13 @@ from pathlib import Path
 
 from ..writing.textcells import FORMULA_TRIGGERS, clean_text
 
-__all__ = ["SHEET_TITLE", "FROZEN_AT", "AnswerKey"]
+__all__ = ["SHEET_TITLE", "FROZEN_AT", "COLUMN_WIDTHS", "AnswerKey"]
 
 SHEET_TITLE = "Answer key"
 FROZEN_AT = "E4"
+COLUMN_WIDTHS = {"A": 10, "B": 26, "C": 30, "D": 18}
+"""Widths of the identity columns (id, name, file, variant_id), in characters: a name and a
+file name are read whole; the answers keep the default width."""
 """The top-left cell that scrolls: the student columns and header rows stay in view."""
 _SHEET_PART = "xl/worksheets/sheet1.xml"
 _ROWS_START, _ROWS_END = b"<sheetData>", b"</sheetData>"
@@ -55,6 +58,8 @@ def _probe_parts(styles: Sequence[_Style]) -> dict[str, bytes]:
     wb = Workbook(write_only=True)
     ws = wb.create_sheet(SHEET_TITLE)
     ws.freeze_panes = FROZEN_AT  # before the sheet's head is written
+    for column, width in COLUMN_WIDTHS.items():
+        ws.column_dimensions[column].width = width
     in_memory_rows(ws)
     cells = []
     for bold, quote in styles or [_PLAIN]:
