@@ -29,6 +29,7 @@ from openpyxl.utils.cell import coordinate_to_tuple
 from ..reading.cellreader import SubmissionCells, cell_position
 from ..writing.formulas import FormulaError, cell_value, compile_formula
 from ..writing.ledger import Cell, Ledger, LedgerEntry, values_agree
+from .grading import tolerance_for
 from .messages import consistent_reason
 
 __all__ = ["KeyPlan", "StudentValues", "consistent_cells", "consistent_reason",
@@ -66,9 +67,6 @@ class KeyPlan:
     One plan serves every submission of a class (`plan_of`)."""
 
     def __init__(self, expectations: Sequence[Any]) -> None:
-        from .grading import tolerance_for
-
-        self._tolerance_for = tolerance_for
         self.ledger = Ledger()
         known: set[Cell] = set()
         self.cells: list[Cell | None] = []
@@ -85,7 +83,6 @@ class KeyPlan:
             known.add(cell)
             self.cells.append(cell)
         self._positions: dict[Cell, int] = {}
-        self._tolerances: dict[Cell, tuple[float, float]] = {}
         self._inputs: dict[Cell, tuple[tuple[str, Cell], ...]] = {}
         self._name_ranges: dict[str, tuple[str, str] | None] = {}
 
@@ -100,14 +97,6 @@ class KeyPlan:
         if cell not in self._positions:
             self._positions[cell] = self.ledger.array_position(entry)
         return self._positions[cell]
-
-    def tolerance(self, entry: LedgerEntry) -> tuple[float, float]:
-        """(relative, absolute) tolerance of the cell (`workbook.classwork.grading.tolerance_for`)."""
-        cell = (entry.sheet, entry.cell)
-        if cell not in self._tolerances:
-            tol = self._tolerance_for(entry.name, entry.index, entry.quantity)
-            self._tolerances[cell] = (tol.rel, tol.abs)
-        return self._tolerances[cell]
 
     def inputs(self, entry: LedgerEntry) -> tuple[tuple[str, Cell], ...]:
         """(label, cell) of every entry the cell's formula reads: its defined name, or
@@ -130,17 +119,11 @@ class KeyPlan:
 
 
 _PLANS: dict[tuple, KeyPlan] = {}
-_PLAN_OF: dict[int, tuple[tuple, KeyPlan]] = {}
 
 
 def plan_of(expectations: Sequence[Any]) -> KeyPlan:
     """The `KeyPlan` of these expectations, made once for every student of a class (their
     values differ, their cells and formulas do not)."""
-    frozen = isinstance(expectations, tuple)  # a class key's: the same object every time
-    if frozen:
-        known = _PLAN_OF.get(id(expectations))
-        if known is not None and known[0] is expectations:
-            return known[1]
     signature = tuple((e.sheet, e.cell, e.name, e.index, e.formula, e.quantity, e.equation,
                        isinstance(e.value, str)) for e in expectations)
     plan = _PLANS.get(signature)
@@ -148,10 +131,6 @@ def plan_of(expectations: Sequence[Any]) -> KeyPlan:
         if len(_PLANS) >= 8:
             _PLANS.clear()
         plan = _PLANS[signature] = KeyPlan(expectations)
-    if frozen:
-        if len(_PLAN_OF) >= 10_000:
-            _PLAN_OF.clear()
-        _PLAN_OF[id(expectations)] = (expectations, plan)
     return plan
 
 
@@ -234,8 +213,7 @@ def consistent_cells(plan: KeyPlan, wrong: Mapping[Cell, float], values: Student
         implied = cell_value(result, plan.position(entry))
         if not math.isfinite(implied):
             continue
-        rel, floor = plan.tolerance(entry)
-        if abs(found - implied) <= max(rel * abs(implied), floor):
+        if tolerance_for(entry.name, entry.index, entry.quantity).admits(found, implied):
             upstream: list[str] = []
             for label, read in plan.inputs(entry):
                 if read in differs and label not in upstream:

@@ -38,6 +38,10 @@ class Tolerance:
     abs: float
     why: str
 
+    def admits(self, found: float, expected: float) -> bool:
+        """Whether ``found`` is right for ``expected`` under this tolerance."""
+        return abs(found - expected) <= max(self.rel * abs(expected), self.abs)
+
 
 TOLERANCES: dict[str, Tolerance] = {
     "angle": Tolerance(0.0, 5e-4,
@@ -154,8 +158,8 @@ def grade_value(expectation: Expectation, value: Any, cell: Cell | None = None) 
     if type(value) is float and type(expected) is float and math.isfinite(value):
         # the common case, a saved number against a number, graded as below without
         # classifying it
-        tol = tolerance_for(expectation.name, expectation.index, expectation.quantity)
-        if abs(value - expected) <= max(tol.rel * abs(expected), tol.abs):
+        if tolerance_for(expectation.name, expectation.index,
+                         expectation.quantity).admits(value, expected):
             return "right", ""
         return "wrong", f"off by {value - expected:+.3g}"
     if isinstance(expected, str):
@@ -164,9 +168,8 @@ def grade_value(expectation: Expectation, value: Any, cell: Cell | None = None) 
     kind, why = _classify(value, cell)
     if kind == "missing":
         return "missing", why
-    tol = tolerance_for(expectation.name, expectation.index, expectation.quantity)
     expected = float(expectation.value)
-    error = abs(float(value) - expected)
-    if error <= max(tol.rel * abs(expected), tol.abs):
+    if tolerance_for(expectation.name, expectation.index,
+                     expectation.quantity).admits(float(value), expected):
         return "right", ""
     return "wrong", f"off by {float(value) - expected:+.3g}"
