@@ -12,10 +12,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from copy import copy
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import numpy as np
-from openpyxl.utils.cell import coordinate_to_tuple, get_column_letter, range_boundaries
+from openpyxl.utils.cell import get_column_letter, range_boundaries
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.cell_range import CellRange
@@ -28,7 +27,7 @@ from . import styles
 from .i18n import equation_text, label
 from .ledger import Ledger, LedgerEntry
 from .quantities import QUANTITIES, quantity_named
-from .recording import RecordingWorkbook, RecordingWorksheet
+from .recording import RecordingWorkbook, RecordingWorksheet, cell_coordinates
 from .textcells import write_text
 
 __all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
@@ -54,10 +53,6 @@ def absolute(ref: str) -> str:
 def cell_ref(col: int, row: int) -> str:
     """Column and row numbers (1-based) → 'B7'."""
     return f"{get_column_letter(col)}{row}"
-
-
-_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
-"""'B7' → (7, 2), remembered: the builders address the same cells for every student."""
 
 
 _FLOATS = (float, np.floating)
@@ -151,11 +146,11 @@ class Sheet:
 
     def cell(self, ref: str):
         """The cell at ``ref`` ('B7'), by row and column (cheaper than ``ws[ref]``)."""
-        return self._cell(*_coordinates(ref))
+        return self._cell(*cell_coordinates(ref))
 
     # -- plain cells -------------------------------------------------------------------
     def text(self, ref: str, text: str, style: str | None = None):
-        cell = write_text(self._cell(*_coordinates(ref)), text)
+        cell = write_text(self._cell(*cell_coordinates(ref)), text)
         if style:
             quote = cell.quotePrefix
             self.ctx.style(cell, style)
@@ -201,7 +196,7 @@ class Sheet:
         ctx.ledger.add(entry)
         if role == GIVEN and name:
             ctx.ledger.declare_given(name)
-        cell = self._cell(*_coordinates(ref))
+        cell = self._cell(*cell_coordinates(ref))
         exercise = ctx.mode == "exercise"
         if exercise and role == ANSWER:
             style = styles.ANSWER

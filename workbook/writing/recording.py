@@ -37,7 +37,9 @@ __all__ = ["CellRecord", "PendingPoints", "RecordedChart", "RecordingWorkbook", 
            "chart_skeleton", "fingerprint", "same_value"]
 
 _PLAIN = (bool, str, type(None), *NUMERIC_TYPES)
-_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
+cell_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
+"""'B7' → (7, 2), remembered: the builders address the same cells for every student
+(the layout and the recording share it)."""
 
 
 def fingerprint(value: object) -> str:
@@ -206,7 +208,7 @@ class RecordingWorksheet(_Probe):
         return record
 
     def __getitem__(self, ref: str) -> CellRecord:
-        return self.cell(*_coordinates(ref))
+        return self.cell(*cell_coordinates(ref))
 
     def __setitem__(self, ref: str, value: object) -> None:
         self[ref].value = value
@@ -288,7 +290,7 @@ def _chart_xml(chart) -> bytes:
         for data in _CACHED_DATA:
             ref = getattr(getattr(series, data, None), "numRef", None)
             if isinstance(getattr(ref, "numCache", None), PendingPoints):
-                ref.numCache = _real_points(ref.numCache)
+                ref.numCache = number_points(ref.numCache.values)
     return tostring(chart._write())  # noqa: SLF001
 
 
@@ -317,11 +319,13 @@ def chart_skeleton(chart, caches: list[PendingPoints]) -> RecordedChart | None:
     return recorded if recorded.xml() is not None else None
 
 
-def _real_points(pending: PendingPoints) -> NumData:
+def number_points(values) -> NumData:
+    """A chart series' point cache of ``values`` as openpyxl objects (each point's text
+    its ``repr``, as `PendingPoints` writes it)."""
     from openpyxl.chart.data_source import NumVal
 
-    return NumData(formatCode="General", ptCount=len(pending.values),
-                   pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(pending.values)])
+    return NumData(formatCode="General", ptCount=len(values),
+                   pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(values)])
 
 
 class RecordingWorkbook(_Probe):

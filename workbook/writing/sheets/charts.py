@@ -13,7 +13,7 @@ import math
 from collections.abc import Callable
 
 from openpyxl.chart import Reference, ScatterChart, Series
-from openpyxl.chart.data_source import NumData, NumVal
+from openpyxl.chart.data_source import NumData
 from openpyxl.chart.shapes import GraphicalProperties
 from openpyxl.chart.trendline import Trendline
 from openpyxl.compat import safe_string
@@ -26,6 +26,7 @@ from ..recording import (
     RecordingWorkbook,
     RecordingWorksheet,
     chart_skeleton,
+    number_points,
 )
 
 __all__ = ["add_swing_charts", "comparison_chart", "projection_chart", "CHART_ROWS"]
@@ -150,8 +151,7 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
         if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, points)):
             points = PendingPoints(points)
         else:
-            points = NumData(formatCode="General", ptCount=len(points),
-                             pt=[NumVal(idx=i, v=repr(v)) for i, v in enumerate(points)])
+            points = number_points(points)
     if _TRACES:
         _TRACES[-1].append(((ws.title, col, first, last), points))
     return points
