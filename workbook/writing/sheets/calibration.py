@@ -43,20 +43,15 @@ _DESIGN = ("x²+y²−2z²", "x²−2y²+z²", "xy", "xz", "yz")
 _LINEST_ORDER = (4, 3, 2, 1, 0, 7, 6, 5, 8)
 
 
-def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str, quantity: str,
-            role: str = "answer", kind: str = "matrix") -> list[list[str]]:
-    """A 3×3 block of scalar formulas ``formula(i, j)`` from (col, top); returns its cells."""
-    cells = []
+def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str,
+            quantity: str) -> None:
+    """A 3×3 block of scalar answer formulas ``formula(i, j)`` from (col, top), under ``name``."""
     for i in range(3):
-        row = []
         for j in range(3):
-            ref = cell_ref(col + j, top + i)
-            sh.formula(ref, formula(i, j), expected[i][j], quantity=quantity, name=name,
-                       index=3 * i + j, role=role, kind=kind)
-            row.append(absolute(ref))
-        cells.append(row)
+            sh.formula(cell_ref(col + j, top + i), formula(i, j), expected[i][j],
+                       quantity=quantity, name=name, index=3 * i + j, role="answer",
+                       kind="matrix")
     sh.ctx.define(name, sh.ws, f"{cell_ref(col, top)}:{cell_ref(col + 2, top + 2)}")
-    return cells
 
 
 @cache
@@ -91,8 +86,8 @@ def _samples(sh: Sheet, study, n: int) -> int:
     return last
 
 
-def _fit(sh: Sheet, study, top: int, last: int) -> dict[str, object]:
-    """LINEST, the quadric, V, k, det, A and B from row ``top``; returns their cells."""
+def _fit(sh: Sheet, study, top: int, last: int) -> int:
+    """LINEST, the quadric, V, k, det, A and B from row ``top``; returns the row after them."""
     ctx, cal = sh.ctx, study.calibration
     sh.label(f"A{top}", "cal.linest", styles.HEADER)
     sh.header(top, 2, ["yz", "xz", "xy", "x²−2y²+z²", "x²+y²−2z²", "z", "y", "x", "c₀"])
@@ -110,7 +105,7 @@ def _fit(sh: Sheet, study, top: int, last: int) -> dict[str, object]:
                   [f"=-{c3}/2", f"=1-{c1}+2*{c2}", f"=-{c5}/2"],
                   [f"=-{c4}/2", f"=-{c5}/2", f"=1+2*{c1}-{c2}"]]
     _matrix(sh, row, 2, lambda i, j: m_formulas[i][j], cal.quadric, name="cal_M",
-            quantity="calibration", kind="matrix")
+            quantity="calibration")
     sh.label(f"F{row}", "cal.p", styles.EQUATION)
     for i, ck in enumerate((c6, c7, c8)):
         sh.formula(cell_ref(7, row + i), f"=-{ck}", -cal.coefficients[5 + i],
@@ -145,7 +140,7 @@ def _fit(sh: Sheet, study, top: int, last: int) -> dict[str, object]:
     sh.array(f"B{row}:D{row + 2}", "=cal_M/cal_det^(1/3)", cal.ellipsoid, quantity="matrix",
              name="cal_A", kind="matrix")
     ctx.define("cal_A", sh.ws, f"B{row}:D{row + 2}")
-    return {"next": row + 4}
+    return row + 4
 
 
 def _square_root(sh: Sheet, study, top: int) -> int:
@@ -364,8 +359,7 @@ def build_calibration(ctx: BuildContext) -> None:
         sh.merge("A10:O11")
         sh.ws.row_dimensions[10].height = 30
     last = _samples(sh, study, n)
-    fit = _fit(sh, study, last + 2, last)
-    row = _square_root(sh, study, fit["next"])
+    row = _square_root(sh, study, _fit(sh, study, last + 2, last))
     _corrected(sh, study, last)
     row = _quality(sh, study, row) + 1
     raw, corrected = ctx.t("cal.raw"), ctx.t("cal.corrected")

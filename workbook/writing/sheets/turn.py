@@ -126,17 +126,7 @@ def build_turn(ctx: BuildContext) -> None:
         ("turn.error", "turn_error", _error("turn_reading", "turn_heading"),
          example.error_deg, "deg", ctx.t("turn.note_error"), "deviation"),
     ]
-    row = 9
-    for key, name, formula, expected, kind, equation, quantity in rows:
-        sh.label(f"A{row}", key)
-        sh.formula(f"B{row}", formula, expected, quantity=quantity, equation=equation,
-                   name=name, kind=kind)
-        where = ctx.eq(equation) if equation[:1].isdigit() else equation
-        sh.text(f"E{row}", where, styles.EQUATION)
-        sh.text(f"F{row}", name, styles.EQUATION)
-        ctx.define(name, ws, f"B{row}")
-        row += 1
-    row += 1
+    row = sh.named_rows(9, rows) + 1
     sh.label(f"A{row}", "turn.table", styles.HEADER)
     sh.merge(f"A{row}:C{row}")
     row += 1
