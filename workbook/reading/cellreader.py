@@ -198,6 +198,18 @@ def _raise(cls: type[SubmissionError], path: Path, fault: str, todo: str) -> NoR
     raise error
 
 
+def _too_many_cells(path: Path, sheet: str, limits: ReadLimits) -> NoReturn:
+    _raise(InputLimitError, path,
+           f"sheet {one_line(sheet)!r} holds more than {limits.max_sheet_cells} cells",
+           "an exercise holds far fewer; delete what does not belong and save again")
+
+
+def _cell_too_long(path: Path, sheet: str, ref: str, limits: ReadLimits) -> NoReturn:
+    _raise(InputLimitError, path,
+           f"cell {one_line(sheet)}!{ref} holds more than {limits.max_string_chars} characters",
+           "a cell of an exercise holds a number; delete the text and save again")
+
+
 class _Handler:
     """What the expat callbacks of one part call; subclasses keep what they need."""
 
@@ -364,10 +376,7 @@ class _SheetPart(_Handler):
         if local == "c":
             self.count += 1
             if self.count > self.limits.max_sheet_cells:
-                _raise(InputLimitError, self.path,
-                       f"sheet {one_line(self.sheet)!r} holds more than "
-                       f"{self.limits.max_sheet_cells} cells",
-                       "an exercise holds far fewer; delete what does not belong and save again")
+                _too_many_cells(self.path, self.sheet, self.limits)
             ref = attrs.get("r")
             if ref is None:
                 ref = self._position_after_last()
@@ -397,10 +406,7 @@ class _SheetPart(_Handler):
         if self._capture:
             self._chars += len(data)
             if self._chars > self.limits.max_string_chars:
-                _raise(InputLimitError, self.path,
-                       f"cell {one_line(self.sheet)}!{self._cell} holds more than "
-                       f"{self.limits.max_string_chars} characters",
-                       "a cell of an exercise holds a number; delete the text and save again")
+                _cell_too_long(self.path, self.sheet, self._cell, self.limits)
             self._buf.append(data)  # type: ignore[union-attr]
 
     def end(self, name: str) -> None:
@@ -549,9 +555,7 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
         count = len(_ANY_CELL.findall(data)) if prefixed else \
             data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
     if count > limits.max_sheet_cells:
-        _raise(InputLimitError, path,
-               f"sheet {one_line(sheet)!r} holds more than {limits.max_sheet_cells} cells",
-               "an exercise holds far fewer; delete what does not belong and save again")
+        _too_many_cells(path, sheet, limits)
     if self_named:
         return _self_named_cells(data, wanted, sheet, path, limits)
     found = _Found()
@@ -664,10 +668,7 @@ def _keep(found: _Found, ref: str, attrs: bytes, empty: bytes, inner: bytes, she
     if "&" in text:
         text = html.unescape(text)
     if len(text) > limits.max_string_chars:
-        _raise(InputLimitError, path,
-               f"cell {one_line(sheet)}!{ref} holds more than "
-               f"{limits.max_string_chars} characters",
-               "a cell of an exercise holds a number; delete the text and save again")
+        _cell_too_long(path, sheet, ref, limits)
     if kind == "n":  # the common case, without a call more
         found[ref] = NamedCell(ref, _number(text), "n", formula)
     else:
