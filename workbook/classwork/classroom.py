@@ -30,8 +30,6 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from openpyxl.utils.cell import range_boundaries
-
 from compass.variants import ClassTemplate, Variant, draw_variant, load_class_template
 
 from ..errors import (
@@ -147,12 +145,13 @@ def _fingerprint(built) -> str:
     from (which has no defined names to read)."""
     if not isinstance(built.workbook, RecordingWorkbook):
         return fingerprint_of(built.workbook, _fingerprint_names(built))
+    from ..reading.cellreader import parse_destinations
+
     columns = []
     for name in _fingerprint_names(built):
-        sheet, _, ref = built.names[name].rpartition("!")
-        ws = built.workbook[sheet[1:-1].replace("''", "'")]
-        low_col, low_row, high_col, high_row = range_boundaries(ref.replace("$", ""))
-        columns.append([ws.cell(row=row, column=col).value
+        areas = parse_destinations(built.names[name]) or ()
+        columns.append([built.workbook[sheet].cell(row=row, column=col).value
+                        for sheet, (low_row, low_col, high_row, high_col) in areas
                         for row in range(low_row, high_row + 1)
                         for col in range(low_col, high_col + 1)])
     return data_fingerprint(columns)
