@@ -112,11 +112,13 @@ class _FixedTimeZip(zipfile.ZipFile):
 
     def __init__(self, file, date_time: tuple[int, int, int, int, int, int],
                  sheet_values: Mapping[int, Mapping[str, object]] | None = None,
-                 raw: dict[str, bytes] | None = None) -> None:
+                 raw: dict[str, bytes] | None = None,
+                 finished: dict[str, bytes] | None = None) -> None:
         super().__init__(file, "w", zipfile.ZIP_DEFLATED, allowZip64=True)
         self._date_time = date_time
         self._sheet_values = sheet_values or {}
         self._raw = raw
+        self._finished = finished
 
     def _member(self, name: str) -> zipfile.ZipInfo:
         member = zipfile.ZipInfo(name, date_time=self._date_time)
@@ -130,7 +132,10 @@ class _FixedTimeZip(zipfile.ZipFile):
         data = data.encode("utf-8") if isinstance(data, str) else data
         if self._raw is not None:
             self._raw[name] = data
-        self.add_finished(name, finished_part(name, data, self._sheet_values))
+        part = finished_part(name, data, self._sheet_values)
+        if self._finished is not None:
+            self._finished[name] = part
+        self.add_finished(name, part)
 
     def write(self, filename, arcname=None, compress_type=None, compresslevel=None):
         with open(filename, "rb") as handle:
@@ -276,12 +281,14 @@ def clean_properties(wb: Workbook) -> None:
 
 
 def workbook_bytes(wb: Workbook, *, timestamp: dt.datetime | None = None,
-                   cached: CachedValues | None = None, raw: dict[str, bytes] | None = None) -> bytes:
+                   cached: CachedValues | None = None, raw: dict[str, bytes] | None = None,
+                   finished: dict[str, bytes] | None = None) -> bytes:
     """The reproducible ``.xlsx`` bytes of ``wb`` (see the module docstring).
 
     ``cached`` (sheet title → cell → value) gives the formula cells their cached values.
     ``raw``, when given, receives every part as openpyxl wrote it, in archive order,
-    before `finished_part` (what `workbook.writing.stamp` splices into).
+    before `finished_part` (what `workbook.writing.stamp` splices into); ``finished``
+    every part as the archive holds it, after `finished_part`.
     Sets ``wb.properties.created`` and ``.modified`` to the timestamp (naive UTC, as
     openpyxl expects) and serialises through openpyxl's own `ExcelWriter`.
     """
@@ -290,7 +297,8 @@ def workbook_bytes(wb: Workbook, *, timestamp: dt.datetime | None = None,
     out = io.BytesIO()
     # openpyxl's save_workbook() would stamp properties.modified with the clock.
     _InMemoryExcelWriter(wb, _FixedTimeZip(out, _zip_date_time(stamp),
-                                           sheet_values(wb.worksheets, cached), raw)).save()
+                                           sheet_values(wb.worksheets, cached), raw,
+                                           finished)).save()
     return out.getvalue()
 
 

@@ -41,7 +41,6 @@ from .reproducible import (  # the zip writer and the part finishing of the dire
     clean_properties,
     deflated,
     finished_part,
-    sheet_values,
     stamp_properties,
     workbook_bytes,
 )
@@ -174,15 +173,14 @@ class ExerciseStamp:
         self.usable = True
         self.reason = ""
         raw: dict[str, bytes] = {}
-        data = workbook_bytes(workbook, cached=cached, raw=raw)
+        finished: dict[str, bytes] = {}
+        data = workbook_bytes(workbook, cached=cached, raw=raw, finished=finished)
         with zipfile.ZipFile(io.BytesIO(data)) as archive:
             self._date_time = archive.infolist()[0].date_time
         self._names = list(raw)
         self._parts = raw  # as openpyxl wrote them, before `finished_part`
         # Every part as the first exercise's archive holds it, compressed once: a student's
         # part that is the same bytes goes in as it is.
-        values = sheet_values(recording.worksheets, cached)
-        finished = {name: finished_part(name, xml, values) for name, xml in raw.items()}
         self._deflated = {name: deflated(xml) for name, xml in finished.items()}
         self._log = list(recording.log)
         self._sheets: list[_Sheet] = []
