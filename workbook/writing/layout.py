@@ -205,10 +205,7 @@ class Sheet:
             style = styles.GIVEN
         else:
             cell.value = formula
-            cached = ctx.cached.get(title)
-            if cached is None:
-                cached = ctx.cached[title] = {}
-            cached[ref] = entry.expected
+            self.cache(ref, entry.expected)
             style = styles.GIVEN if role == GIVEN else styles.FORMULA
         ctx.style(cell, style, styles.FORMATS[kind])
         return entry
@@ -228,7 +225,10 @@ class Sheet:
 
     def cache(self, ref: str, value: object) -> None:
         """Record ``value`` as the cached value of the formula at ``ref``."""
-        self.ctx.cached.setdefault(self.title, {})[ref] = value
+        cached = self.ctx.cached.get(self.title)
+        if cached is None:  # no throw-away dict per call, as setdefault would make
+            cached = self.ctx.cached[self.title] = {}
+        cached[ref] = value
 
     def array(self, ref: str, formula: str, expected, *, quantity: str, equation: str = "",
               name: str = "", role: str = ANSWER, kind: str = "general",
