@@ -7,6 +7,7 @@ with the same student's workbook built into an openpyxl Workbook and saved by
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import zipfile
 from pathlib import Path
@@ -14,9 +15,10 @@ from pathlib import Path
 import pytest
 
 from compass.variants import draw_variant, load_class_template
-from workbook.classwork.classroom import make_class
+from workbook.classwork.classroom import _AnswerLayout, answer_schema, expected_answers, make_class
 from workbook.reading.submission import fingerprint_of
 from workbook.writing.build import build_workbook
+from workbook.writing.ledger import Ledger
 from workbook.writing.reproducible import workbook_bytes
 from workbook.writing.stamp import ExerciseStamp
 
@@ -188,3 +190,22 @@ def test_pending_points_are_written_as_openpyxl_writes_points():
     assert _chart_xml(chart(lambda: PendingPoints(values), lambda: PendingPoints(values))) == direct
     # A chart that also holds an openpyxl cache gets every point as openpyxl's objects.
     assert _chart_xml(chart(lambda: PendingPoints(values), real)) == direct
+
+
+def test_answer_layout_reads_what_the_schema_reads(template):
+    # The class reads a stamped student's expected answers through the first one's layout;
+    # they must be what the schema made from the student's own ledger gives.
+    layout = _AnswerLayout(_exercise(template, 7, "100", "A", "en", record=True).ledger)
+    for sid in ("101", "102"):
+        ledger = _exercise(template, 7, sid, "B", "en", record=True).ledger
+        own = answer_schema(ledger)
+        assert own == layout.schema
+        assert layout.read(ledger) == (None, expected_answers(ledger, own))
+    # An answer in another cell: the student's own schema is made and sent back.
+    entries = list(ledger)
+    at = next(i for i, e in enumerate(entries) if e.answer and e.name)
+    entries[at] = dataclasses.replace(entries[at], cell="Z999")
+    moved = Ledger(entries)
+    schema, expected = layout.read(moved)
+    assert schema == answer_schema(moved) != layout.schema
+    assert expected == expected_answers(moved, schema)

@@ -128,9 +128,46 @@ def expected_answers(ledger: Ledger, schema: Sequence[dict]) -> dict[str, list]:
         if sorted(by_index) != item["indices"]:
             raise WorkbookError(f"ledger: the answers of {item['name']} differ from the class "
                                 "layout; every variant must share one layout")
-        out[item["name"]] = [v if isinstance(v, str) else float(v)
-                             for v in (by_index[i] for i in item["indices"])]
+        out[item["name"]] = [_answer_value(by_index[i]) for i in item["indices"]]
     return out
+
+
+class _AnswerLayout:
+    """A class's answer schema (`answer_schema` of its first exercise's ledger), and the
+    expected answers of another student's ledger read from it at once when their answers
+    are laid out the same way (the same cells, names, indices, formulas, quantities and
+    equations, in the same order): the schema is not made again for every student."""
+
+    def __init__(self, ledger: Ledger) -> None:
+        self.schema = answer_schema(ledger)
+        entries = _named_answers(ledger)
+        self._key = _layout_key(entries)
+        position = {(e.name, e.index): k for k, e in enumerate(entries)}
+        self._order = [(item["name"], [position[(item["name"], i)] for i in item["indices"]])
+                       for item in self.schema]
+
+    def read(self, ledger: Ledger) -> tuple[list[dict] | None, dict[str, list]]:
+        """(None, the expected answers) for a ledger of this layout; (its own schema,
+        its expected answers) for one of another (`expected_answers`)."""
+        entries = _named_answers(ledger)
+        if _layout_key(entries) == self._key:
+            return None, {name: [_answer_value(entries[k].expected) for k in positions]
+                          for name, positions in self._order}
+        schema = answer_schema(ledger)
+        return (None if schema == self.schema else schema), expected_answers(ledger, schema)
+
+
+def _named_answers(ledger: Ledger) -> list:
+    return [e for e in ledger.answers() if e.name]
+
+
+def _layout_key(entries: list) -> list[tuple]:
+    return [(e.sheet, e.cell, e.name, e.index, e.formula, e.quantity, e.equation)
+            for e in entries]
+
+
+def _answer_value(value: object) -> float | str:
+    return value if isinstance(value, str) else float(value)
 
 
 def _fingerprint_names(built) -> list[str]:
@@ -329,6 +366,7 @@ def make_class(
 
     stamp, layout = _first_exercise(class_template, class_seed, students[0], lang) \
         if students and build is None and write is None else (None, None)
+    first_schema = None if layout is None else layout.schema
     try:
         with _long_lived_frozen(), \
                 process_map(_make_one, jobs, workers,
@@ -337,7 +375,7 @@ def make_class(
             for job, outcome in zip(jobs, outcomes, strict=True):
                 student, path, variant = job.student, job.path, outcome.variant
                 expected = outcome.expected
-                own = layout if outcome.schema is None else outcome.schema
+                own = first_schema if outcome.schema is None else outcome.schema
                 if schema is None:
                     schema, fingerprint_names = own, outcome.fingerprint_names
                 elif own != schema:
@@ -442,7 +480,7 @@ def _first_exercise(class_template: ClassTemplate, class_seed: int, student: Stu
                     lang: str) -> tuple:
     """The class's first exercise, written once by openpyxl, for the others to be stamped
     from (`workbook.writing.stamp`; None when its own cells cannot be reproduced by stamping),
-    and its answer schema (`answer_schema`)."""
+    and its `_AnswerLayout`."""
     from ..writing.stamp import ExerciseStamp
 
     variant = draw_variant(class_template, class_seed, student.id)
@@ -450,7 +488,7 @@ def _first_exercise(class_template: ClassTemplate, class_seed: int, student: Stu
     first = _default_build(variant, identity, lang)
     stamp = ExerciseStamp(first.workbook, first.cached,
                           _default_build(variant, identity, lang, record=True).workbook)
-    return (stamp if stamp.usable else None), answer_schema(first.ledger)
+    return (stamp if stamp.usable else None), _AnswerLayout(first.ledger)
 
 
 @dataclass(frozen=True)
@@ -491,10 +529,13 @@ def _make_one(job: _Job, shared: tuple) -> _Outcome:
         (job.write or _default_write)(built, job.path, job.force)
         # Read back as written: --force later replaces only files still exactly these bytes.
         sha256 = _sha256(job.path)
-    schema = answer_schema(built.ledger)
-    return _Outcome(variant, None if schema == layout else schema,
-                    expected_answers(built.ledger, schema), _fingerprint(built),
-                    _fingerprint_names(built), sha256)
+    if layout is None:
+        schema = answer_schema(built.ledger)
+        expected = expected_answers(built.ledger, schema)
+    else:
+        schema, expected = layout.read(built.ledger)
+    return _Outcome(variant, schema, expected, _fingerprint(built), _fingerprint_names(built),
+                    sha256)
 
 
 def _stamp_one(stamp, variant: Variant, identity: dict[str, str], lang: str, path: Path,
