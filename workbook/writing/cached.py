@@ -33,6 +33,8 @@ _VALUE = re.compile(r"<v\s*/>$|<v>[^<]*</v>$")
 def cached_form(value: object) -> tuple[str, str] | None:
     """(type attribute, ``<v>`` text) of ``value`` cached in a formula cell, or None when
     it cannot be cached."""
+    if type(value) is float and math.isfinite(value) and not value.is_integer():
+        return "", repr(value)  # most cached values: as the last line below makes them
     if isinstance(value, bool):
         return ' t="b"', "1" if value else "0"
     if isinstance(value, str):

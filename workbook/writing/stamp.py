@@ -108,12 +108,12 @@ class _Sheet:
     finished: bytes
     """The part as the archive holds it (`finished_part`, the cached values in it)."""
     keys: list[tuple[int, int]]
-    signatures: list[tuple]
     cells: list[_Cell]
     looks: list[tuple]
-    """`_LOOK` of each cell: its signature, when no cell has another attribute set."""
-    plain: bool
-    """Whether no cell has another attribute set (`CellRecord.signature`'s ``extra``)."""
+    """`_LOOK` of each cell: its signature but for other attributes set on it."""
+    extras: dict[int, tuple]
+    """Position → `CellRecord.signature` of each cell with another attribute set (an
+    alignment)."""
     values: list
     cached: dict[str, object]
     """Address → its formula's cached value."""
@@ -127,8 +127,9 @@ _PLAIN_SIZE = len(CellRecord._KNOWN)  # noqa: SLF001
 """The attributes of a record with nothing else set."""
 
 
-def _is_plain(records: list) -> bool:
-    return set(map(len, map(vars, records))) <= {_PLAIN_SIZE}
+def _with_extras(records: list) -> list[int]:
+    """The positions of the records with another attribute set than `CellRecord._KNOWN`."""
+    return [i for i, size in enumerate(map(len, map(vars, records))) if size != _PLAIN_SIZE]
 
 
 def _address(key: tuple[int, int]) -> str:
@@ -230,9 +231,9 @@ class ExerciseStamp:
                 if form is not None and done != element and done.endswith(_VALUE_END) else None
             cells.append(_Cell(value, own_cached, address, element, span, formula))
         records = list(ws.cells.values())
-        return _Sheet(ws.title, part, finished, list(ws.cells),
-                      [record.signature() for record in records], cells,
-                      list(map(_LOOK, records)), _is_plain(records), list(map(_VALUE, records)),
+        return _Sheet(ws.title, part, finished, list(ws.cells), cells, list(map(_LOOK, records)),
+                      {i: records[i].signature() for i in _with_extras(records)},
+                      list(map(_VALUE, records)),
                       {cell.address: cell.cached for cell in cells if cell.cached is not None},
                       {cell.address: i for i, cell in enumerate(cells)})
 
@@ -248,42 +249,54 @@ class ExerciseStamp:
             records = list(ws.cells.values())
             if ws.title != sheet.title or list(ws.cells) != sheet.keys:
                 return None
-            # The signatures compared at C speed when no cell has another attribute
-            # (then a cell's value turning empty or filled is refused below), else exactly.
-            looks_alike = sheet.plain and list(map(_LOOK, records)) == sheet.looks \
-                and _is_plain(records)
-            if not looks_alike \
-                    and [record.signature() for record in records] != sheet.signatures:
+            # The cells' signatures compared at C speed, but for their data type when empty
+            # (then a cell's value turning empty or filled is refused below) and for the few
+            # cells with another attribute set, compared exactly.
+            if list(map(_LOOK, records)) != sheet.looks:
+                return None
+            extras = _with_extras(records)
+            if extras != list(sheet.extras) \
+                    or any(records[i].signature() != sheet.extras[i] for i in extras):
                 return None
             values = (cached or {}).get(ws.title) or {}
+            before_cached = sheet.cached
             now_values = list(map(_VALUE, records))
-            # Which cells may differ: a value that is not the same object and does not
-            # compare equal (then `same_value` decides), or a cached value that differs.
+            # The cells whose value may differ: not the same object and not equal, or equal
+            # but perhaps not written alike (1 and 1.0, 0.0 and -0.0; `same_value`).
             changed = {i for i, (a, b) in enumerate(zip(now_values, sheet.values, strict=True))
-                       if a is not b and (a != b or not same_value(a, b))}
-            index = sheet.index
-            for address in values.keys() | sheet.cached.keys():
-                now_cached, before_cached = values.get(address), sheet.cached.get(address)
-                if now_cached is not before_cached and address in index \
-                        and not same_value(now_cached, before_cached):
-                    changed.add(index[address])
+                       if a is not b and (a != b or type(a) is not type(b)
+                                          or type(a) is not str and not same_value(a, b))}
+            index, cells = sheet.index, sheet.cells
             edits = []
+            # A formula cell whose cached value alone changed, to one of the same type, gets
+            # its new text after its finished element's start; any other change is spliced.
+            for address, now in values.items():
+                before = before_cached.get(address)
+                if now is before or now == before and same_value(now, before):
+                    continue
+                i = index.get(address)
+                if i is None or i in changed:
+                    continue
+                formula = cells[i].formula
+                form = None if formula is None or now is None else cached_form(now)
+                if form is not None and form[0] == formula[0]:
+                    edits.append((cells[i].span, formula[1] + form[1].encode() + _VALUE_END))
+                else:
+                    changed.add(i)
+            for address in before_cached.keys() - values.keys():
+                if address in index:
+                    changed.add(index[address])
             for i in changed:
-                record = records[i]
-                before, before_cached, address, raw, span, formula = sheet.cells[i]
+                before, before_cached_value, address, raw, span, _ = cells[i]
                 now_cached = values.get(address)
                 value = now_values[i]
                 same = value is before or same_value(value, before)
-                if same and (now_cached is before_cached or same_value(now_cached, before_cached)):
+                if same and (now_cached is before_cached_value
+                             or same_value(now_cached, before_cached_value)):
                     continue
-                if looks_alike and (value is None) != (before is None):
+                if (value is None) != (before is None):
                     return None  # the signature's data type, which an empty cell has not
-                form = None if formula is None or now_cached is None or not same \
-                    else cached_form(now_cached)
-                if form is not None and form[0] == formula[0]:  # only the cached text changes
-                    edits.append((span, formula[1] + form[1].encode() + _VALUE_END))
-                    continue
-                element = raw if same else _splice(raw, record.data_type, value)
+                element = raw if same else _splice(raw, records[i].data_type, value)
                 element = None if element is None else _finished_cell(element, now_cached)
                 if element is None:
                     return None
