@@ -17,6 +17,7 @@ from __future__ import annotations
 import io
 import math
 from collections.abc import Sequence
+from itertools import chain
 from pathlib import Path
 
 from ..writing.textcells import FORMULA_TRIGGERS, clean_text
@@ -138,19 +139,20 @@ class AnswerKey:
         answers (defined name → values at the schema's indices)."""
         self._rows += 1
         r = self._rows
-        columns = iter(self._columns)
-        parts = [self._text_cell(f"{next(columns)}{r}", text)
-                 for text in (member.student.id, member.student.name, member.path.name,
-                              member.variant.variant_id)]
-        for item in self.schema:
-            for value in expected[item["name"]]:
-                ref = f"{next(columns)}{r}"
-                if isinstance(value, str):
-                    parts.append(self._text_cell(ref, value))
-                elif math.isfinite(value):
-                    parts.append(f'<c r="{ref}" t="n"><v>{value:.16g}</v></c>')
-                else:  # openpyxl writes no number for NaN or infinity
-                    parts.append(f'<c r="{ref}" t="n"><v /></c>')
+        identity = (member.student.id, member.student.name, member.path.name,
+                    member.variant.variant_id)
+        parts = [self._text_cell(f"{column}{r}", text)
+                 for column, text in zip(self._columns[:4], identity, strict=True)]
+        values = chain.from_iterable(expected[item["name"]] for item in self.schema)
+        for column, value in zip(self._columns[4:], values, strict=True):
+            if type(value) is float and math.isfinite(value):  # most answers
+                parts.append(f'<c r="{column}{r}" t="n"><v>{value:.16g}</v></c>')
+            elif isinstance(value, str):
+                parts.append(self._text_cell(f"{column}{r}", value))
+            elif math.isfinite(value):
+                parts.append(f'<c r="{column}{r}" t="n"><v>{value:.16g}</v></c>')
+            else:  # openpyxl writes no number for NaN or infinity
+                parts.append(f'<c r="{column}{r}" t="n"><v /></c>')
         self._stream.write(f'<row r="{r}">{"".join(parts)}</row>'.encode())
 
     def save(self, path: Path, *, force: bool = False) -> Path:
