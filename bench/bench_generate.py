@@ -1,7 +1,7 @@
 """Benchmark class generation: stamped exercises against bare openpyxl, 300 and 3 000 students.
 
     .venv/bin/python bench/bench_generate.py [--students 300] [--large 3000] [--workers N]
-                                             [--cpu-students 60]
+                                             [--runs 2] [--cpu-students 60]
 
 Printed, in one run:
 
@@ -10,7 +10,9 @@ Printed, in one run:
    workers);
 2. bare openpyxl writing the same cells (the values of every non-empty cell of one
    exercise, no styles, names or charts) into N fresh workbooks, on one process — the
-   reference the target is stated against (generation ≤ 0.3 × bare openpyxl);
+   reference the target is stated against (generation ≤ 0.3 × bare openpyxl); 1 and 2
+   are run ``--runs`` times, alternately, and the faster run of each is printed (the load
+   of a shared machine changes between runs);
 3. the CPU time per student of the direct path (build into openpyxl, serialise) and of
    the stamped path (build into a recording, splice), in this process, which a loaded
    machine disturbs less than wall time; and that of ``make_class`` itself for a class
@@ -27,8 +29,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import resource
+import shutil
 import sys
 import tempfile
 import time
@@ -72,11 +76,12 @@ _CPU: dict[int, float] = {}
 """Class size → CPU seconds of its run (what other load on a shared machine changes less)."""
 
 
-def _class(tmp: Path, n: int, workers: int | None) -> float:
+def _class(tmp: Path, n: int, workers: int | None, *, folder: str = "") -> float:
     roster = write_roster(tmp / f"roster-{n}.csv", n)
     start, cpu = time.perf_counter(), _cpu_seconds()
-    make_class(roster, TEMPLATE, tmp / f"class-{n}", seed=1, quiet=True, workers=workers)
-    _CPU[n] = _cpu_seconds() - cpu
+    make_class(roster, TEMPLATE, tmp / (folder or f"class-{n}"), seed=1, quiet=True,
+               workers=workers)
+    _CPU[n] = min(_CPU.get(n, math.inf), _cpu_seconds() - cpu)
     return time.perf_counter() - start
 
 
@@ -147,6 +152,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--students", type=int, default=300)
     parser.add_argument("--large", type=int, default=0, help="also a class of this many")
     parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--runs", type=int, default=2,
+                        help="runs of the class and of bare openpyxl, alternately; the faster "
+                             "of each is printed")
     parser.add_argument("--cpu-students", type=int, default=60,
                         help="the class make_class is timed for on one process")
     args = parser.parse_args(argv)
@@ -159,6 +167,11 @@ def main(argv: list[str] | None = None) -> int:
         bare_dir.mkdir()
         first = sorted((tmp / f"class-{n}").glob("1000-*.xlsx"))[0]
         t_bare = bare_write(first, bare_dir, n)
+        # the machine's load changes between runs: alternately again, the faster of each
+        for run in range(2, args.runs + 1):
+            t_class = min(t_class, _class(tmp, n, args.workers, folder=f"class-{n}-{run}"))
+            shutil.rmtree(tmp / f"class-{n}-{run}")
+            t_bare = min(t_bare, bare_write(first, bare_dir, n))
         direct, stamped = _cpu_per_student()
         in_class = _class_cpu_per_student(tmp, args.cpu_students)
         (tmp / "key").mkdir()
