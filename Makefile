@@ -34,8 +34,8 @@ golden: $(BIN)/compass-workbook
 ## Benchmarks: print figures, compare with bare openpyxl in the same run
 bench: $(BIN)/compass-workbook
 	$(BIN)/python bench/bench_build.py
-	$(BIN)/python bench/bench_class.py
-	$(BIN)/python bench/bench_generate.py --large 3000
+	$(BIN)/python bench/bench_class.py --large 3000
+	$(BIN)/python bench/bench_generate.py
 	$(BIN)/python bench/bench_cli.py
 	$(BIN)/python bench/bench_recalc.py
 

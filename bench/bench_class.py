@@ -1,9 +1,11 @@
 """Benchmark a class of 300: generation and verification, beside bare openpyxl.
 
-    .venv/bin/python bench/bench_class.py [--students 300] [--workers N]
+    .venv/bin/python bench/bench_class.py [--students 300] [--workers N] [--large 3000]
 
 1. ``make_class`` for a roster of N students (the real exercise build, on the
-   default number of worker processes);
+   default number of worker processes), twice, alternately with bare openpyxl writing
+   the same cells (4.), the faster run of each; the peak memory of the run (this process
+   and its workers);
 2. the submissions: every answer cell of each exercise filled with the expected value
    by openpyxl (no LibreOffice; a student's saved values, without formulas);
 3. ``verify_submissions`` of all N with the class key, with follow-through (every third
@@ -14,9 +16,14 @@
 4. for reference, in the same run: bare openpyxl writing the same cells (the values
    of every non-empty cell of one exercise) into N fresh workbooks, and bare openpyxl
    loading the N submissions, read-only (``read_only=True, data_only=True``: the
-   cheapest openpyxl load, which parses no sheet) and fully (``data_only=True``).
-Targets: generation and verification each at most 10 s for 300 students; verification
-at most 0.3 times bare openpyxl's read-only load of the same files.  The CPU time of one
+   cheapest openpyxl load, which parses no sheet) and fully (``data_only=True``);
+5. with ``--large M``: a class of M students generated, and its M exercises as handed
+   out verified (``verify_submissions``, untouched: every answer empty), beside the N
+   exercises of the first class verified the same way: each at most M/N times the
+   class of N (± 10 %), and the peak memory.
+Targets: generation and verification each at most 10 s for 300 students, generation at
+most 0.3 times bare openpyxl writing the same cells, verification at most 0.3 times bare
+openpyxl's read-only load of the same files.  The CPU time of one
 process (the less of two runs, with and without follow-through alternately) is printed
 beside the wall times (per submission, and as a ratio to the read-only load's): on a
 machine shared with other work it is the figure that carries.
@@ -26,9 +33,12 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
+import shutil
 import sys
 import tempfile
 import time
+import tracemalloc
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,11 +50,14 @@ from reference import bare_write, write_roster  # noqa: E402
 from workbook.classwork.classkey import load_key  # noqa: E402
 from workbook.classwork.classroom import make_class  # noqa: E402
 from workbook.classwork.rubric import DEFAULT_RUBRIC  # noqa: E402
-from workbook.classwork.verify import verify_submissions  # noqa: E402
+from workbook.classwork.verify import UNTOUCHED_FLAG, verify_submissions  # noqa: E402
 
 TARGET_S = 10.0
+GENERATE_RATIO = 0.3
 VERIFY_RATIO = 0.3
+SCALE_TOLERANCE = 0.1
 FOLLOW_RATIO = 1.2
+TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 TRENDLINE_POINTS = next(r.points for r in DEFAULT_RUBRIC.rules if r.key == "trendline_{n}")
 
 
@@ -89,12 +102,67 @@ def _fill(member, expected: dict, schema: list, target: Path, order_5: bool = Fa
     wb.save(target)
 
 
+def _peak_mb() -> float:
+    """The peak resident memory of this process or of any of its finished workers."""
+    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return max(own, children) / 1024  # kB on Linux
+
+
+def _verify_untouched(paths: list[Path], key, workers: int | None) -> float:
+    start = time.perf_counter()
+    reports = verify_submissions(paths, key, quiet=True, workers=workers)
+    elapsed = time.perf_counter() - start
+    assert all(r.points == 0 and UNTOUCHED_FLAG in r.flags for r in reports), "not untouched"
+    return elapsed
+
+
+def _scale(tmp: Path, m: int, n: int, small, small_key, workers: int | None) -> tuple:
+    """A class of ``m`` generated and its untouched exercises verified, beside the
+    untouched exercises of the class of ``n`` (``small``) verified the same way:
+    (generation s, its peak MB, verification of m s, verification of n s)."""
+    roster = write_roster(tmp / "roster-large.csv", m)
+    start = time.perf_counter()
+    large = make_class(roster, TEMPLATE, tmp / "class-large", seed=1, quiet=True,
+                       workers=workers)
+    t_generate = time.perf_counter() - start
+    peak = _peak_mb()
+    small_paths = [member.path for member in small.members]
+    t_small = _verify_untouched(small_paths, small_key, workers)
+    tracemalloc.start()
+    large_key = load_key(large.manifest)
+    held, key_peak = (size / 2**20 for size in tracemalloc.get_traced_memory())
+    tracemalloc.stop()
+    t_large = _verify_untouched([member.path for member in large.members], large_key, workers)
+    t_small = min(t_small, _verify_untouched(small_paths, small_key, workers))
+    return t_generate, peak, t_large, t_small, held, key_peak
+
+
+def _print_scale(m: int, n: int, t_generate: float, peak: float, t_verify: float,
+                 t_verify_small: float, key_held: float, key_peak: float,
+                 t_class_small: float) -> None:
+    target = m / n
+
+    def verdict(ratio: float) -> str:
+        return "OK" if ratio <= target * (1 + SCALE_TOLERANCE) else "OVER"
+
+    generate, verify = t_generate / t_class_small, t_verify / t_verify_small
+    print(f"class of {m}: generate {t_generate:6.2f} s = {generate:.2f}× the class of {n} "
+          f"(target ≤ {target:.0f}× ± {SCALE_TOLERANCE:.0%}: {verdict(generate)})   "
+          f"peak memory {peak:.0f} MB")
+    print(f"  verify its {m} untouched exercises {t_verify:6.2f} s = {verify:.2f}× the "
+          f"{n} of the first class ({t_verify_small:.2f} s): {verdict(verify)}")
+    print(f"  its key loaded (load_key): {key_held:.0f} MB held, {key_peak:.0f} MB at the peak")
+
+
 def main(argv: list[str] | None = None) -> int:
     import openpyxl
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--students", type=int, default=300)
     parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--large", type=int, default=0,
+                        help="also a class of this many, generated and verified untouched")
     args = parser.parse_args(argv)
     n = args.students
     import json
@@ -103,9 +171,19 @@ def main(argv: list[str] | None = None) -> int:
         tmp = Path(scratch)
         roster = write_roster(tmp / "roster.csv", n)
         start = time.perf_counter()
-        result = make_class(roster, ROOT / "templates" / "class-exercise.toml", tmp / "class",
-                            seed=1, quiet=True, workers=args.workers)
+        result = make_class(roster, TEMPLATE, tmp / "class", seed=1, quiet=True,
+                            workers=args.workers)
         t_class = time.perf_counter() - start
+        peak = _peak_mb()
+        bare_dir = tmp / "bare"
+        bare_dir.mkdir()
+        t_bare_write = bare_write(result.members[0].path, bare_dir, n)
+        # again, alternately, the faster of each: the machine's load changes between runs
+        start = time.perf_counter()
+        make_class(roster, TEMPLATE, tmp / "class-2", seed=1, quiet=True, workers=args.workers)
+        t_class = min(t_class, time.perf_counter() - start)
+        shutil.rmtree(tmp / "class-2")
+        t_bare_write = min(t_bare_write, bare_write(result.members[0].path, bare_dir, n))
 
         manifest = json.loads(result.manifest.read_text(encoding="utf-8"))
         schema = manifest["answers"]
@@ -151,9 +229,6 @@ def main(argv: list[str] | None = None) -> int:
                    for r in carried)
         unfair = sum(r.points for i, r in enumerate(plain) if i % 3 == 1) / max(len(carried), 1)
 
-        bare_dir = tmp / "bare"
-        bare_dir.mkdir()
-        t_bare_write = bare_write(paths[0], bare_dir, n)
         start, cpu_start = time.perf_counter(), time.process_time()
         for p in paths:
             openpyxl.load_workbook(p, read_only=True, data_only=True).close()
@@ -166,13 +241,15 @@ def main(argv: list[str] | None = None) -> int:
         start = time.perf_counter()
         verify_submissions(paths, key, quiet=True, workers=1)
         t_verify_one = time.perf_counter() - start
+        scale = _scale(tmp, args.large, n, result, key, args.workers) if args.large else None
 
     cells = sum(len(a["cells"]) for a in schema)
+    ratio = t_class / t_bare_write
     print(f"class of {n} students on {os.cpu_count()} cores, {cells} answer cells each")
     print(f"generate (make_class)          {t_class:6.2f} s   target {TARGET_S:.0f} s   "
-          f"{'OK' if t_class <= TARGET_S else 'OVER'}")
-    print(f"  bare openpyxl, same cells    {t_bare_write:6.2f} s   (one process, "
-          f"ratio {t_class / t_bare_write:.2f})")
+          f"{'OK' if t_class <= TARGET_S else 'OVER'}   peak memory {peak:.0f} MB")
+    print(f"  bare openpyxl, same cells    {t_bare_write:6.2f} s   (one process; ratio "
+          f"{ratio:.2f}, target {GENERATE_RATIO}: {'OK' if ratio <= GENERATE_RATIO else 'OVER'})")
     print(f"verify (verify_submissions)    {t_verify:6.2f} s   target {TARGET_S:.0f} s   "
           f"{'OK' if t_verify <= TARGET_S else 'OVER'}   ({full}/{n} full marks)")
     ratio = t_verify / t_bare_read_only
@@ -193,6 +270,8 @@ def main(argv: list[str] | None = None) -> int:
           f"{t_verify / t_bare_read:.2f})")
     print(f"  verify in one process        {t_verify_one:6.2f} s   (ratio "
           f"{t_verify_one / t_bare_read_only:.2f} to the read-only load)")
+    if scale is not None:
+        _print_scale(args.large, n, *scale, t_class)
     print(f"(filling the submissions with openpyxl took {t_fill:.2f} s, not timed above)")
     return 0 if full == n - len(carried) and fair == len(carried) else 1
 
