@@ -6,12 +6,21 @@ renamed onto the destination, on any exception (a crash, Ctrl-C) it is removed.
 Without ``force`` an existing destination is refused *before* any work is done and
 is checked again at the rename, where a file that appeared meanwhile is not
 replaced.
+
+On Linux, content written as bytes (`atomic_write_bytes`, `AtomicFile`) goes to an
+unnamed file in the destination folder instead (``O_TMPFILE``), linked in under its name
+when complete: a process killed at any moment, even by ``kill -9``, leaves nothing
+behind.  Where the system or the file system has no unnamed files, `atomic_write_bytes`
+takes the named temporary file and `AtomicFile` holds its content in memory until
+`AtomicFile.publish`.
 """
 
 from __future__ import annotations
 
 import contextlib
+import io
 import os
+import secrets
 import tempfile
 from collections.abc import Iterable, Iterator
 from pathlib import Path
@@ -24,6 +33,8 @@ __all__ = [
     "atomic_write",
     "atomic_write_bytes",
     "atomic_write_text",
+    "AtomicFile",
+    "unnamed_file",
 ]
 
 # mkstemp creates files readable by the owner only; outputs get the usual mode.
@@ -133,10 +144,7 @@ def atomic_write(path: str | Path, *, force: bool = False, fsync: bool = False) 
         else:
             _rename_no_clobber(tmp, path)
     except OSError as exc:  # a full disk, a vanished folder: one line, no half-written file
-        raise OutputWriteError(
-            f"{path}: could not be written ({exc.strerror or exc}); nothing was left "
-            "behind — check the free space and the folder, then run again"
-        ) from None
+        raise _write_error(path, exc) from None
     finally:
         tmp.unlink(missing_ok=True)
 
@@ -163,10 +171,126 @@ def _rename_no_clobber(tmp: Path, path: Path) -> None:
 
 def atomic_write_bytes(path: str | Path, data: bytes, *, force: bool = False) -> Path:
     """Write ``data`` to ``path`` atomically; return ``path``."""
-    path = Path(path)
+    out = AtomicFile(path, force=force, memory=False)
+    if out.file is None:
+        return _write_named(out.path, data, force=force)
+    out.write(data)
+    return out.publish()
+
+
+def _write_named(path: Path, data, *, force: bool) -> Path:
     with atomic_write(path, force=force) as tmp:
         tmp.write_bytes(data)
     return path
+
+
+def unnamed_file(folder: str | Path):
+    """A new unnamed file in ``folder``, open for reading and writing (Linux ``O_TMPFILE``:
+    it has no name, so nothing of it is left when the process ends), or None where the
+    system or the file system has none, or the folder cannot be written."""
+    flag = getattr(os, "O_TMPFILE", None)
+    if flag is None:
+        return None
+    try:
+        fd = os.open(folder, flag | os.O_RDWR, 0o666)  # the umask applies, as to any file
+    except OSError:
+        return None
+    return os.fdopen(fd, "w+b")
+
+
+class AtomicFile:
+    """A file that appears at ``path`` whole or not at all, written as its content comes.
+
+    `write` the content, then `publish` (or `discard`).  On Linux it goes to an unnamed
+    file in ``path``'s folder (`unnamed_file`) that `publish` links in under its name: a
+    process killed before that leaves nothing, and the content is not held in memory.
+    Elsewhere it is held in memory (``memory=False``: `file` is None, for a caller that
+    writes another way) and written by `atomic_write_bytes` at `publish`.  An existing
+    ``path`` is refused at once unless ``force``.
+
+    Raises
+    ------
+    OutputExistsError, OutputFolderError
+        As `check_output_free`, when made.
+    OutputWriteError
+        From `write` or `publish` when the content cannot be written (a full disk);
+        nothing is left behind.
+    """
+
+    def __init__(self, path: str | Path, *, force: bool = False, memory: bool = True) -> None:
+        self.path = Path(path)
+        self.force = force
+        check_output_free(self.path, force=force)
+        self.file = unnamed_file(self.path.parent)
+        self._unnamed = self.file is not None
+        if self.file is None and memory:
+            self.file = io.BytesIO()
+
+    def write(self, data) -> None:
+        try:
+            self.file.write(data)
+        except OSError as exc:
+            self.discard()
+            raise _write_error(self.path, exc) from None
+
+    def publish(self) -> Path:
+        """Put the content at `path` (replacing a file there only with ``force``)."""
+        try:
+            if not self._unnamed:
+                with self.file.getbuffer() as data:
+                    return _write_named(self.path, data, force=self.force)
+            try:
+                self.file.flush()
+                os.chmod(self.file.fileno(), _FILE_MODE)
+                _link(self.file.fileno(), self.path, force=self.force)
+            except OutputExistsError:
+                raise
+            except OSError as exc:
+                if not Path(f"/proc/self/fd/{self.file.fileno()}").exists():
+                    self.file.seek(0)  # no /proc to link through: written under a name
+                    return _write_named(self.path, self.file.read(), force=self.force)
+                raise _write_error(self.path, exc) from None
+            return self.path
+        finally:
+            self.discard()
+
+    def discard(self) -> None:
+        """Drop the content; nothing is written."""
+        if self.file is not None:
+            self.file.close()
+
+
+def _link(fd: int, path: Path, *, force: bool) -> None:
+    """Give the unnamed file ``fd`` the name ``path``: ``linkat`` of its /proc entry,
+    followed (which needs no privilege), into the folder."""
+    try:
+        _link_as(fd, path.name, path.parent)
+        return
+    except FileExistsError:
+        if not force:
+            raise OutputExistsError(
+                f"{path}: the file appeared while it was being written and is left untouched; "
+                "pass --force to overwrite it") from None
+    temporary = path.with_name(f".{path.name}.tmp-{secrets.token_hex(4)}")
+    try:
+        _link_as(fd, temporary.name, path.parent)
+        os.replace(temporary, path)
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def _link_as(fd: int, name: str, folder: Path) -> None:
+    folder_fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    try:  # a folder descriptor makes os.link call linkat, which can follow the /proc link
+        os.link(f"/proc/self/fd/{fd}", name, dst_dir_fd=folder_fd, follow_symlinks=True)
+    finally:
+        os.close(folder_fd)
+
+
+def _write_error(path: Path, exc: OSError) -> OutputWriteError:
+    return OutputWriteError(
+        f"{path}: could not be written ({exc.strerror or exc}); nothing was left "
+        "behind — check the free space and the folder, then run again")
 
 
 def atomic_write_text(

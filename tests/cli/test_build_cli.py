@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import openpyxl
 import pytest
 
@@ -33,6 +35,10 @@ def test_an_unwritable_output_folder_is_one_error_line(tmp_path, monkeypatch, ca
         raise PermissionError(13, "Permission denied")
 
     monkeypatch.setattr("workbook.atomic.tempfile.mkstemp", refuse)
+    real_open = os.open
+    monkeypatch.setattr("workbook.atomic.os.open",  # the unnamed file (O_TMPFILE) is refused too
+                        lambda path, flags, *a: refuse() if flags & getattr(os, "O_TMPFILE", 0)
+                        else real_open(path, flags, *a))
     out = tmp_path / "w.xlsx"
     assert main(["build", str(THESIS_TEMPLATE), "-o", str(out)]) == 1
     err = capsys.readouterr().err

@@ -81,13 +81,16 @@ def _rows(count: int):
 
 
 @pytest.mark.parametrize("count", [0, 1, 40])
-def test_the_streamed_key_is_byte_for_byte_openpyxls(tmp_path, count):
+@pytest.mark.parametrize("streamed", [False, True])
+def test_the_streamed_key_is_byte_for_byte_openpyxls(tmp_path, count, streamed):
+    # In memory, or (given its destination) to an unnamed file named when saved.
     rows = _rows(count)
-    key = AnswerKey(SCHEMA)
+    path = tmp_path / "answer-key.xlsx"
+    key = AnswerKey(SCHEMA, path) if streamed else AnswerKey(SCHEMA)
     for member, expected in rows:
         key.add(member, expected)
-    key.save(tmp_path / "answer-key.xlsx")
-    assert (tmp_path / "answer-key.xlsx").read_bytes() == _openpyxl_key(rows)
+    assert key.save() == path if streamed else key.save(path) == path
+    assert path.read_bytes() == _openpyxl_key(rows)
 
 
 def test_the_key_reads_back_with_its_values_text_and_frozen_panes(tmp_path):
@@ -125,6 +128,13 @@ def test_nothing_reaches_the_disk_before_the_key_is_saved(tmp_path, monkeypatch)
     discarded = AnswerKey(SCHEMA)
     discarded.add(*_rows(1)[0])
     discarded.discard()
+    assert [p.name for p in out.iterdir()] == ["answer-key.xlsx"]
+    streamed = AnswerKey(SCHEMA, out / "streamed.xlsx")
+    for member, expected in _rows(30):
+        streamed.add(member, expected)
+    assert [p.name for p in out.iterdir()] == ["answer-key.xlsx"]
+    assert list(scratch.iterdir()) == []
+    streamed.discard()
     assert [p.name for p in out.iterdir()] == ["answer-key.xlsx"]
 
 

@@ -9,7 +9,14 @@ from pathlib import Path
 
 import pytest
 
-from workbook.atomic import atomic_write, atomic_write_bytes, atomic_write_text, check_output_free
+from workbook.atomic import (
+    AtomicFile,
+    atomic_write,
+    atomic_write_bytes,
+    atomic_write_text,
+    check_output_free,
+    unnamed_file,
+)
 from workbook.errors import OutputExistsError, OutputFolderError
 
 
@@ -138,3 +145,86 @@ def test_a_write_that_fails_midway_is_one_error_and_leaves_nothing(tmp_path):
             tmp.write_bytes(b"half")
             raise OSError(errno.ENOSPC, "No space left on device")
     assert list(tmp_path.iterdir()) == []
+
+
+def _unnamed_files_here(folder: Path) -> bool:
+    probe = unnamed_file(folder)
+    if probe is None:
+        return False
+    probe.close()
+    return True
+
+
+@pytest.mark.parametrize("unnamed", [True, False])
+def test_an_atomic_file_is_nowhere_until_published(tmp_path: Path, monkeypatch, unnamed) -> None:
+    if not unnamed:  # a system or file system without unnamed files: held in memory
+        monkeypatch.setattr("workbook.atomic.unnamed_file", lambda folder: None)
+    elif not _unnamed_files_here(tmp_path):
+        pytest.skip("no unnamed files (O_TMPFILE) here")
+    target = tmp_path / "answer-key.xlsx"
+    out = AtomicFile(target)
+    for _ in range(100):
+        out.write(b"x" * 1000)
+    assert os.listdir(tmp_path) == []
+    assert out.publish() == target
+    assert target.read_bytes() == b"x" * 100_000
+    assert os.listdir(tmp_path) == ["answer-key.xlsx"]
+    umask = os.umask(0o022)
+    os.umask(umask)
+    assert target.stat().st_mode & 0o777 == 0o666 & ~umask
+    discarded = AtomicFile(tmp_path / "other.xlsx")
+    discarded.write(b"half")
+    discarded.discard()
+    assert os.listdir(tmp_path) == ["answer-key.xlsx"]
+
+
+def test_a_killed_process_leaves_nothing_of_an_unnamed_file(tmp_path: Path) -> None:
+    if not _unnamed_files_here(tmp_path):
+        pytest.skip("no unnamed files (O_TMPFILE) here")
+    script = (
+        "import os, sys\n"
+        "from workbook.atomic import AtomicFile\n"
+        "out = AtomicFile(sys.argv[1])\n"
+        "out.write(b'half')\n"
+        "os._exit(3)\n"
+    )
+    result = subprocess.run([sys.executable, "-c", script, str(tmp_path / "out.xlsx")],
+                            check=False)
+    assert result.returncode == 3
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("unnamed", [True, False])
+def test_an_atomic_file_keeps_a_file_that_appeared_unless_forced(tmp_path: Path, monkeypatch,
+                                                                unnamed) -> None:
+    if not unnamed:
+        monkeypatch.setattr("workbook.atomic.unnamed_file", lambda folder: None)
+    target = tmp_path / "manifest.json"
+    out = AtomicFile(target)
+    out.write(b"mine")
+    target.write_bytes(b"someone else's")
+    with pytest.raises(OutputExistsError, match="appeared|exists"):
+        out.publish()
+    assert target.read_bytes() == b"someone else's"
+    forced = AtomicFile(target, force=True)
+    forced.write(b"mine")
+    forced.publish()
+    assert target.read_bytes() == b"mine"
+    assert os.listdir(tmp_path) == ["manifest.json"]
+
+
+def test_an_atomic_file_that_cannot_be_written_is_one_error_and_leaves_nothing(tmp_path):
+    import errno
+
+    from workbook.errors import OutputWriteError
+
+    out = AtomicFile(tmp_path / "out.xlsx")
+    out.file.close()
+
+    def full(data):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    out.file = type("Full", (), {"write": staticmethod(full), "close": lambda self: None})()
+    with pytest.raises(OutputWriteError, match="No space left"):
+        out.write(b"x")
+    assert os.listdir(tmp_path) == []

@@ -122,6 +122,27 @@ def test_the_manifest_is_one_document_with_a_line_per_student(tmp_path):
     assert lines[start + 5:] == whole[whole.index(" ],", start) + 1:]
 
 
+def test_key_and_manifest_are_the_same_spooled_to_unnamed_files_or_held_in_memory(
+        tmp_path, monkeypatch):
+    # On Linux the key and the students' entries go to unnamed files in the class's folder
+    # as the students arrive; elsewhere they are held in memory: the same files either way.
+    roster = "id;name\n1;Jiří\n2;=1+1\n3;Eva\n"
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    spooled = _make(tmp_path / "a", roster, seed=5)
+    monkeypatch.setattr("workbook.atomic.unnamed_file", lambda folder: None)
+    held = _make(tmp_path / "b", roster, seed=5)
+    for name in ("answer-key.xlsx", "manifest.json"):
+        a, b = spooled.out_dir / name, held.out_dir / name
+        if name == "manifest.json":  # its paths name the run's own folder
+            a, b = (json.loads(p.read_text(encoding="utf-8"))["students"] for p in (a, b))
+        else:
+            a, b = a.read_bytes(), b.read_bytes()
+        assert a == b, name
+    assert sorted(p.name for p in spooled.out_dir.iterdir()) == \
+        sorted(p.name for p in held.out_dir.iterdir())
+
+
 def test_without_force_the_refusal_counts_the_existing_files(tmp_path):
     _make(tmp_path, "id,name\n1,A\n2,B\n3,C\n")
     with pytest.raises(OutputExistsError, match=r"1-A\.xlsx and 4 more files exist; .*--force"):

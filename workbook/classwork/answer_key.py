@@ -7,9 +7,11 @@ openpyxl renders what every key shares, once: the styles, the workbook and relat
 parts, the theme, and the sheet part around its rows (a small probe workbook, saved by
 `workbook.writing.reproducible`).  The rows themselves are serialised here, exactly as openpyxl's
 write-only writer serialises them (a test compares the bytes of the whole file), and
-deflated into the archive as they come, in memory: a student's row costs a fraction of a
-millisecond and about 7 kB of compressed bytes, and nothing reaches the disk (nor the
-system's temporary folder) before the atomic rename of the finished key.
+deflated into the archive as they come: given its destination, into an unnamed file
+in the destination's folder (`workbook.atomic.AtomicFile`), which gets its name when the
+key is saved; else in memory (a student's row about 9 kB of compressed bytes).  Either
+way nothing of the key can be found on the disk (nor in the system's temporary folder)
+before it is saved whole.
 """
 
 from __future__ import annotations
@@ -80,9 +82,11 @@ class AnswerKey:
     """``answer-key.xlsx`` being written: `add` a row per student, then `save` (or
     `discard`).  Roster text goes in as text, never as a formula (`workbook.writing.textcells`)."""
 
-    def __init__(self, schema: Sequence[dict]) -> None:
+    def __init__(self, schema: Sequence[dict], destination: Path | None = None, *,
+                 force: bool = False) -> None:
         from openpyxl.utils.cell import get_column_letter
 
+        from ..atomic import AtomicFile
         from ..writing.reproducible import reproducible_archive, stream_part
 
         self.schema = schema
@@ -96,7 +100,8 @@ class AnswerKey:
         self._columns = [get_column_letter(n) for n in range(1, 5 + len(names))]
         self._styles: dict[_Style, int] = {_PLAIN: 0}
         self._rows = 0
-        self._buffer = io.BytesIO()
+        self._out = None if destination is None else AtomicFile(destination, force=force)
+        self._buffer = io.BytesIO() if self._out is None else self._out.file
         self._archive = reproducible_archive(self._buffer)
         parts = _probe_parts([])
         sheet = parts[_SHEET_PART]
@@ -155,11 +160,13 @@ class AnswerKey:
                 parts.append(f'<c r="{column}{r}" t="n"><v /></c>')
         self._stream.write(f'<row r="{r}">{"".join(parts)}</row>'.encode())
 
-    def save(self, path: Path, *, force: bool = False) -> Path:
-        """Finish the key and write it to ``path`` atomically; return ``path``."""
+    def save(self, path: Path | None = None, *, force: bool = False) -> Path:
+        """Finish the key and write it atomically: to its destination, or to ``path``
+        (replacing a file there only with ``force``); return where it went."""
         from ..atomic import atomic_write_bytes, check_output_free
 
-        check_output_free(path, force=force)
+        if self._out is None:
+            check_output_free(path, force=force)
         self._stream.write(self._tail)
         self._stream.close()
         styles = sorted(self._styles, key=self._styles.__getitem__)[1:]
@@ -169,6 +176,8 @@ class AnswerKey:
                 self._archive.add_finished(name, data)
             past = past or name == _SHEET_PART
         self._archive.close()
+        if self._out is not None:
+            return self._out.publish()
         data = self._buffer.getbuffer()
         try:
             return atomic_write_bytes(path, data, force=force)
@@ -180,4 +189,6 @@ class AnswerKey:
         """Abandon a key whose class run failed (nothing of it is on disk)."""
         self._stream.close()
         self._archive.close()
+        if self._out is not None:
+            self._out.discard()
         self._buffer = io.BytesIO()

@@ -25,7 +25,7 @@ import hashlib
 import io
 import json
 import zlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -359,7 +359,7 @@ def make_class(
             for student, path in zip(students, paths, strict=True)]
     members: list[ClassMember] = []
     answer_key: AnswerKey | None = None
-    manifest_students = _StudentEntries()
+    manifest_students = _StudentEntries(out)
     schema: list[dict] | None = None
     fingerprint_names: list[str] = []
     from ..writing import build as _warm  # noqa: F401  (imported before the workers fork: they start warm)
@@ -383,7 +383,7 @@ def make_class(
                                         "every variant of a class must share one layout")
                 member = ClassMember(student, variant, path)
                 members.append(member)
-                answer_key = answer_key or AnswerKey(schema)
+                answer_key = answer_key or AnswerKey(schema, key_path, force=force)
                 answer_key.add(member, expected)
                 sc = variant.scenario
                 manifest_students.append({
@@ -397,8 +397,13 @@ def make_class(
     except BaseException:
         if answer_key is not None:
             answer_key.discard()
+        manifest_students.close()
         raise
-    (answer_key or AnswerKey([])).save(key_path, force=force)
+    try:
+        (answer_key or AnswerKey([], key_path, force=force)).save()
+    except BaseException:
+        manifest_students.close()
+        raise
     del answer_key
     manifest = {
         "format": MANIFEST_FORMAT, "format_version": 1, "tool_version": tool_version(),
@@ -415,43 +420,70 @@ def make_class(
 
 class _StudentEntries:
     """The students of ``manifest.json`` as the class run meets them: each entry one line
-    of compact JSON, deflated in memory at once (about 5 kB a student), so a class holds
-    neither its entries as objects nor the manifest's text.  The manifest stays one JSON
-    document: its other fields indented as before, one line per student."""
+    of compact JSON, spooled at once to an unnamed file in the class's folder
+    (`workbook.atomic.unnamed_file`; else deflated in memory, about 5 kB a student), so a
+    class holds neither its entries as objects nor the manifest's text.  The manifest
+    stays one JSON document: its other fields indented as before, one line per student."""
 
     PLACE = "\x00students\x00"
     """Stands for the students' list in the manifest `write` is given."""
 
-    def __init__(self) -> None:
-        self._deflate = zlib.compressobj(1)
-        self._out = io.BytesIO()
+    def __init__(self, folder: Path | None = None) -> None:
+        from ..atomic import unnamed_file
+
+        self._spool = None if folder is None else unnamed_file(folder)
+        self._deflate = zlib.compressobj(1) if self._spool is None else None
+        self._out = io.BytesIO() if self._spool is None else self._spool
         self.count = 0
 
     def append(self, entry: dict) -> None:
         line = json.dumps(entry, ensure_ascii=False, separators=(",", ":"))
-        self._out.write(self._deflate.compress(f"{',' if self.count else ''}\n  {line}".encode()))
+        data = f"{',' if self.count else ''}\n  {line}".encode()
+        self._out.write(data if self._deflate is None else self._deflate.compress(data))
         self.count += 1
+
+    def _lines(self) -> Iterator[bytes]:
+        """The entries' bytes as appended, a megabyte at a time."""
+        step = 1 << 20
+        if self._deflate is None:
+            self._out.seek(0)
+            while chunk := self._out.read(step):
+                yield chunk
+            return
+        self._out.write(self._deflate.flush())
+        compressed = self._out.getbuffer()
+        inflate = zlib.decompressobj()
+        try:
+            for start in range(0, len(compressed), step):
+                yield inflate.decompress(compressed[start:start + step])
+            yield inflate.flush()
+        finally:
+            compressed.release()
 
     def write(self, path: Path, manifest: dict, *, force: bool) -> Path:
         """Write ``manifest`` (its students' list being `PLACE`) to ``path`` atomically."""
-        from ..atomic import atomic_write
+        from ..atomic import AtomicFile
 
         text = json.dumps(manifest, ensure_ascii=False, indent=1) + "\n"
         head, place, tail = text.partition(json.dumps(self.PLACE))
         if not place:
             raise ValueError("the manifest has no place for its students")
-        self._out.write(self._deflate.flush())
-        compressed = self._out.getbuffer()
-        inflate = zlib.decompressobj()
-        with atomic_write(path, force=force) as tmp, open(tmp, "wb") as handle:
-            handle.write(f"{head}[".encode())
-            step = 1 << 20
-            for start in range(0, len(compressed), step):
-                handle.write(inflate.decompress(compressed[start:start + step]))
-            handle.write(inflate.flush())
-            handle.write(f"{chr(10) + ' ' if self.count else ''}]{tail}".encode())
-        compressed.release()
-        return path
+        out = AtomicFile(path, force=force)
+        try:
+            out.write(f"{head}[".encode())
+            for chunk in self._lines():
+                out.write(chunk)
+            out.write(f"{chr(10) + ' ' if self.count else ''}]{tail}".encode())
+        except BaseException:
+            out.discard()
+            raise
+        finally:
+            self.close()
+        return out.publish()
+
+    def close(self) -> None:
+        """Drop the entries (a class run that failed)."""
+        self._out.close()
 
 
 @contextlib.contextmanager
