@@ -100,6 +100,16 @@ def test_a_number_in_a_czech_label_gets_a_decimal_comma():
     assert "5.2e+29" in label("coef.note", "en", cond=5.2e29, scaled=1.9e4)
 
 
+def test_a_label_formats_each_value_by_its_type_however_often_asked():
+    # Equal values of other types print apart (str.format); a remembered text must not
+    # stand in for another's.
+    for _ in range(2):
+        assert [label("sheet.swing", "en", n=n) for n in (1, 1.0, True, 0.0, -0.0, "1")] \
+            == ["Swing 1", "Swing 1.0", "Swing True", "Swing 0.0", "Swing -0.0", "Swing 1"]
+        assert [label("sheet.swing", "cs", n=n) for n in (2, 2.5, "2.5")] \
+            == ["Kompenzace 2", "Kompenzace 2,5", "Kompenzace 2.5"]
+
+
 @pytest.mark.parametrize("equation, en, cs", [
     ("6.11 (corr.)", "eq. 6.11 (corr.)", "rov. 6.11 (opravená)"),
     ("4.7 (printed)", "eq. 4.7 (printed)", "rov. 4.7 (vytištěná)"),

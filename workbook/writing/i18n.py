@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import string
+from functools import lru_cache
 
 __all__ = ["LANGUAGES", "LABELS", "label", "equation_text"]
 
@@ -475,6 +476,7 @@ LABELS: dict[str, tuple[str, str]] = {
 _REF_PART = re.compile(r"^(tab\. )?(\d+(?:\.\d+)*(?:–\d+(?:\.\d+)*)?)(?: \((corr|printed)\.?\))?$")
 
 
+@lru_cache(maxsize=1024)  # a builder asks for the same few references for every student
 def equation_text(equation: str, lang: str = "en") -> str:
     """The reference column's text for a ledger ``equation``, in ``lang``.
 
@@ -512,7 +514,23 @@ _CZECH = _CzechNumbers()
 def label(key: str, lang: str = "en", **values: object) -> str:
     """The label ``key`` in ``lang`` ('en' or 'cs'), formatted with ``values`` (numbers
     with a decimal comma in Czech)."""
+    if not values:
+        en, cs = LABELS[key]
+        return cs if lang == "cs" and cs else en
+    # Remembered for texts and integers only: a float equal to another (-0.0 and 0.0),
+    # or True to 1, formats apart.
+    if all(type(v) is str or type(v) is int for v in values.values()):
+        return _remembered(key, lang, tuple(values.items()))
+    return _formatted(key, lang, values)
+
+
+@lru_cache(maxsize=4096)
+def _remembered(key: str, lang: str, values: tuple) -> str:
+    return _formatted(key, lang, dict(values))
+
+
+def _formatted(key: str, lang: str, values: dict) -> str:
     en, cs = LABELS[key]
     if lang == "cs" and cs:
-        return _CZECH.format(cs, **values) if values else cs
-    return en.format(**values) if values else en
+        return _CZECH.format(cs, **values)
+    return en.format(**values)
