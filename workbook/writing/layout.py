@@ -27,8 +27,14 @@ from . import styles
 from .i18n import equation_text, label
 from .ledger import Ledger, LedgerEntry
 from .quantities import QUANTITIES, quantity_named
-from .recording import RecordingWorkbook, RecordingWorksheet, cell_coordinates
-from .textcells import write_text
+from .recording import (
+    CellRecord,
+    RecordingWorkbook,
+    RecordingWorksheet,
+    cell_coordinates,
+    data_type_of,
+)
+from .textcells import text_cell, write_text
 
 __all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
            "cell_ref"]
@@ -139,6 +145,8 @@ class Sheet:
         self.ctx = ctx
         self.ws = ws
         self._cell = ws.cell  # a builder asks for thousands of cells
+        self._records = ws.cells if isinstance(ws, RecordingWorksheet) else None
+        self._looks = ctx._styles  # noqa: SLF001
 
     @property
     def title(self) -> str:
@@ -149,8 +157,29 @@ class Sheet:
         return self._cell(*cell_coordinates(ref))
 
     # -- plain cells -------------------------------------------------------------------
+    def _recorded(self, key: tuple[int, int], value: object, data_type: str, style: str,
+                  number_format: str, quote: bool = False) -> CellRecord | None:
+        """On a recording, the new cell at ``key`` holding ``value`` in a look the build
+        has already given a cell with nothing else set: what the general path (a cell,
+        its value, `BuildContext.style`) makes, made at once.  None otherwise."""
+        records = self._records
+        if records is None or key in records:
+            return None
+        look = self._looks.get((style, number_format))
+        if look is None or look[2] or look[3]:  # unknown, or with a quote prefix or more
+            return None
+        record = records[key] = CellRecord(value, data_type, style, number_format, quote)
+        return record
+
     def text(self, ref: str, text: str, style: str | None = None):
-        cell = write_text(self._cell(*cell_coordinates(ref)), text)
+        key = cell_coordinates(ref)
+        if style and self._records is not None:
+            value, quote = text_cell(text)
+            record = self._recorded(key, value, "n" if value is None else "s", style,
+                                    "General", quote)
+            if record is not None:
+                return record
+        cell = write_text(self._cell(*key), text)
         if style:
             quote = cell.quotePrefix
             self.ctx.style(cell, style)
@@ -162,9 +191,15 @@ class Sheet:
         return self.text(ref, self.ctx.t(key, **values), style)
 
     def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
-        cell = self.cell(ref)
-        cell.value = float(value) if isinstance(value, _FLOATS) else value
-        self.ctx.style(cell, style, styles.FORMATS[kind])
+        key = cell_coordinates(ref)
+        value = float(value) if isinstance(value, _FLOATS) else value
+        number_format = styles.FORMATS[kind]
+        record = self._recorded(key, value, data_type_of(value), style, number_format)
+        if record is not None:
+            return record
+        cell = self._cell(*key)
+        cell.value = value
+        self.ctx.style(cell, style, number_format)
         return cell
 
     def plain_formula(self, ref: str, formula: str, style: str = styles.FORMULA,
@@ -196,18 +231,23 @@ class Sheet:
         ctx.ledger.add(entry)
         if role == GIVEN and name:
             ctx.ledger.declare_given(name)
-        cell = self._cell(*cell_coordinates(ref))
+        key = cell_coordinates(ref)
         exercise = ctx.mode == "exercise"
-        if exercise and role == ANSWER:
-            style = styles.ANSWER
+        blank = exercise and role == ANSWER
+        if blank:
+            value, style = None, styles.ANSWER
         elif exercise and role == GIVEN:
-            cell.value = entry.expected
-            style = styles.GIVEN
+            value, style = entry.expected, styles.GIVEN
         else:
-            cell.value = formula
+            value = formula
             self.cache(ref, entry.expected)
             style = styles.GIVEN if role == GIVEN else styles.FORMULA
-        ctx.style(cell, style, styles.FORMATS[kind])
+        number_format = styles.FORMATS[kind]
+        if self._recorded(key, value, data_type_of(value), style, number_format) is None:
+            cell = self._cell(*key)
+            if not blank:
+                cell.value = value
+            ctx.style(cell, style, number_format)
         return entry
 
     def _entry(self, ref: str, name: str, index: int, formula: str, expected,

@@ -34,7 +34,7 @@ from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.xml.functions import tostring
 
 __all__ = ["CellRecord", "PendingPoints", "RecordedChart", "RecordingWorkbook", "RecordingWorksheet",
-           "chart_skeleton", "fingerprint", "same_value"]
+           "chart_skeleton", "data_type_of", "fingerprint", "same_value"]
 
 _PLAIN = (bool, str, type(None), *NUMERIC_TYPES)
 cell_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
@@ -109,8 +109,17 @@ class _Probe:
         return True
 
 
-def _data_type(value: object) -> str:
+def data_type_of(value: object) -> str:
     """The data type openpyxl gives a cell for ``value`` (``Cell._bind_value``)."""
+    kind = type(value)  # the common types first
+    if kind is float or kind is int or value is None:
+        return "n"
+    if kind is str:
+        return "f" if value.startswith("=") and len(value) > 1 else "s"
+    return _data_type(value)
+
+
+def _data_type(value: object) -> str:
     if value is None or isinstance(value, NUMERIC_TYPES) and not isinstance(value, bool):
         return "n"
     if isinstance(value, bool):
@@ -130,12 +139,13 @@ class CellRecord:
 
     # A record refers to no workbook or sheet: a recording holds no reference cycle, so it
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
-    def __init__(self) -> None:
-        self._value = None
-        self.data_type = "n"
-        self.style = "Normal"
-        self.number_format = "General"
-        self.quotePrefix = False
+    def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
+                 number_format: str = "General", quote_prefix: bool = False) -> None:
+        self._value = value
+        self.data_type = data_type
+        self.style = style
+        self.number_format = number_format
+        self.quotePrefix = quote_prefix
 
     @property
     def value(self) -> object:
@@ -144,13 +154,7 @@ class CellRecord:
     @value.setter
     def value(self, value: object) -> None:
         self._value = value
-        kind = type(value)  # the common types first, as `_data_type` decides them
-        if kind is float or kind is int or value is None:
-            self.data_type = "n"
-        elif kind is str:
-            self.data_type = "f" if value.startswith("=") and len(value) > 1 else "s"
-        else:
-            self.data_type = _data_type(value)
+        self.data_type = data_type_of(value)
 
     @property
     def _style(self) -> tuple:

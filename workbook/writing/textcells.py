@@ -11,10 +11,12 @@ also get Excel's *quote prefix* style, so editing the cell (F2, Enter) keeps it 
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 from openpyxl.cell.cell import Cell
 
-__all__ = ["MAX_CELL_CHARS", "FORMULA_TRIGGERS", "clean_text", "write_text", "is_text_cell"]
+__all__ = ["MAX_CELL_CHARS", "FORMULA_TRIGGERS", "clean_text", "text_cell", "write_text",
+           "is_text_cell"]
 
 MAX_CELL_CHARS = 32_767  # Excel's limit on the characters in one cell
 FORMULA_TRIGGERS = ("=", "+", "-", "@")
@@ -37,6 +39,29 @@ def clean_text(text: str) -> str:
     return text[:MAX_CELL_CHARS]
 
 
+def text_cell(text: str) -> tuple[str | None, bool]:
+    """What :func:`write_text` stores for ``text``: the cell's string (None for empty
+    text) and whether the cell gets the quote prefix."""
+    if type(text) is str and len(text) <= _REMEMBERED_CHARS:
+        return _remembered(text)
+    return _text_cell(text)
+
+
+_REMEMBERED_CHARS = 1000
+"""Texts up to this length are remembered (a workbook's labels: the same for every
+student of a class); a longer one, an untrusted text perhaps, is cleaned each time."""
+
+
+def _text_cell(text: str) -> tuple[str | None, bool]:
+    value = clean_text(text)
+    if not value:
+        return None, False
+    return value, value.lstrip().startswith(FORMULA_TRIGGERS)
+
+
+_remembered = lru_cache(maxsize=2048)(_text_cell)
+
+
 def write_text(cell: Cell, text: str) -> Cell:
     """Store ``text`` in ``cell`` as a string, never as a formula or an error value.
 
@@ -53,13 +78,13 @@ def write_text(cell: Cell, text: str) -> Cell:
     Cell
         The same cell, for chaining.
     """
-    value = clean_text(text)
-    if not value:
+    value, quote = text_cell(text)
+    if value is None:
         cell.value = None  # openpyxl writes an empty string as an empty cell anyway
         return cell
     cell.value = value
     cell.data_type = "s"
-    if value.lstrip().startswith(FORMULA_TRIGGERS):
+    if quote:
         cell.quotePrefix = True
     return cell
 

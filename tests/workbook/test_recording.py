@@ -1,0 +1,59 @@
+"""A recorded cell is what openpyxl makes of the same call (workbook.writing.recording).
+
+The independent source is openpyxl: the same `Sheet` calls are made on an openpyxl
+worksheet and on a recording, and every cell's value, data type, named style, number
+format and quote prefix must agree, however often a look repeats.
+"""
+
+from __future__ import annotations
+
+import openpyxl
+import pytest
+
+from tests.workbook.test_textcells import HOSTILE
+from workbook.writing import styles
+from workbook.writing.layout import BuildContext
+from workbook.writing.ledger import Ledger
+from workbook.writing.recording import RecordingWorkbook
+
+
+def _write(sheet) -> None:
+    """Texts, values and formulas of every role, each look used more than once."""
+    row = 1
+    for text in ["Title", "", *HOSTILE, "Title", "x" * 1500, "a\r\nb\x00"]:
+        sheet.text(f"A{row}", text, styles.LABEL)
+        sheet.text(f"B{row}", text, styles.NOTE)
+        sheet.text(f"C{row}", text)
+        row += 1
+    for value in (1.5, 2, -0.0, True):
+        sheet.value(f"D{row}", value, styles.GIVEN, "deg")
+        sheet.value(f"E{row}", value)
+        row += 1
+    for role in ("answer", "given", "computed", "answer", "given", "computed"):
+        sheet.formula(f"F{row}", f"=D{row}*2", 3.0, quantity="heading", role=role, kind="deg")
+        sheet.formula(f"G{row}", f"=E{row}", 2.0, quantity="count", role=role, name=f"n{row}")
+        sheet.formula(f"H{row}", '="text"', "text", quantity="count", role=role)
+        row += 1
+    sheet.label(f"A{row}", "sheet.swing", n=24)
+    sheet.label(f"B{row}", "sheet.swing", n=24)
+
+
+def _looks(cells) -> dict:
+    return {key: (cell.value, cell.data_type, cell.style, cell.number_format,
+                  bool(cell.quotePrefix)) for key, cell in cells}
+
+
+@pytest.mark.parametrize("mode", ["solution", "exercise"])
+def test_recorded_cells_are_the_cells_openpyxl_makes(mode):
+    wb = openpyxl.Workbook()
+    styles.register_styles(wb)
+    direct = BuildContext(wb, Ledger(), None, mode=mode)
+    _write(direct.new_sheet("x", "X"))
+    recording = BuildContext(RecordingWorkbook(), Ledger(), None, mode=mode)
+    _write(recording.new_sheet("x", "X"))
+    ws, recorded = wb.worksheets[0], recording.workbook.worksheets[0]
+    found = _looks(recorded.cells.items())
+    expected = _looks(ws._cells.items())  # noqa: SLF001
+    assert found == expected
+    assert recording.ledger.to_json() == direct.ledger.to_json()
+    assert recording.cached == direct.cached
