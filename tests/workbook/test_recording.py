@@ -11,7 +11,7 @@ import openpyxl
 import pytest
 
 from tests.workbook.test_textcells import HOSTILE
-from workbook.writing import styles
+from workbook.writing import recording, styles
 from workbook.writing.layout import BuildContext
 from workbook.writing.ledger import Ledger
 from workbook.writing.recording import RecordingWorkbook
@@ -49,11 +49,28 @@ def test_recorded_cells_are_the_cells_openpyxl_makes(mode):
     styles.register_styles(wb)
     direct = BuildContext(wb, Ledger(), None, mode=mode)
     _write(direct.new_sheet("x", "X"))
-    recording = BuildContext(RecordingWorkbook(), Ledger(), None, mode=mode)
-    _write(recording.new_sheet("x", "X"))
-    ws, recorded = wb.worksheets[0], recording.workbook.worksheets[0]
-    found = _looks(recorded.cells.items())
-    expected = _looks(ws._cells.items())  # noqa: SLF001
-    assert found == expected
-    assert recording.ledger.to_json() == direct.ledger.to_json()
-    assert recording.cached == direct.cached
+    recorded = BuildContext(RecordingWorkbook(), Ledger(), None, mode=mode)
+    _write(recorded.new_sheet("x", "X"))
+    ws = wb.worksheets[0]
+    found = _looks(recorded.workbook.worksheets[0].cells.items())
+    assert found == _looks(ws._cells.items())  # noqa: SLF001
+    assert recorded.ledger.to_json() == direct.ledger.to_json()
+    assert recorded.cached == direct.cached
+
+
+def _page_log(print_area: str) -> list:
+    recorded = BuildContext(RecordingWorkbook(), Ledger(), None)
+    sheet = recorded.new_sheet("x", "X")
+    sheet.widths({"A": 30, "B": 14.5})
+    sheet.page(print_area, freeze="A6", fit_height=2)
+    return recorded.workbook.log
+
+
+def test_print_setup_repeated_from_memory_is_logged_as_made(monkeypatch):
+    monkeypatch.setattr(recording, "_REPLAYS", {})
+    first = _page_log("A1:H40")  # made by the setup's own calls
+    assert len(recording._REPLAYS) == 2  # noqa: SLF001
+    assert first == _page_log("A1:H40")  # the second time from memory
+    assert ("sheet0.column_dimensions[\'B\'].width=", "14.5") in first
+    assert ("sheet0.print_title_rows=", "'1:5'") in first
+    assert ("sheet0.print_area=", "'A1:H41'") in _page_log("A1:H41")

@@ -337,26 +337,40 @@ class Sheet:
             self.text(cell_ref(first_col + offset, row), text, styles.HEADER)
 
     def widths(self, widths: Mapping[str, float]) -> None:
-        for column, width in widths.items():
-            self.ws.column_dimensions[column].width = width
+        self._setup(_set_widths, tuple(widths.items()))
 
     def page(self, print_area: str, *, landscape: bool = True, freeze: str | None = None,
              fit_height: int = 0) -> None:
         """Print setup: A4, landscape, fit to one page wide; frozen panes."""
-        ws = self.ws
-        ws.print_area = print_area
-        ws.page_setup.paperSize = ws.PAPERSIZE_A4
-        ws.page_setup.orientation = "landscape" if landscape else "portrait"
-        ws.page_setup.fitToWidth = 1
-        ws.page_setup.fitToHeight = fit_height
-        ws.sheet_properties.pageSetUpPr.fitToPage = True
-        ws.page_margins.left = ws.page_margins.right = 0.5
-        ws.page_margins.top = ws.page_margins.bottom = 0.6
-        ws.print_options.horizontalCentered = True
-        ws.oddFooter.center.text = "&A — &P / &N"
-        if freeze:
-            ws.freeze_panes = freeze
-            ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
+        self._setup(_set_page, print_area, landscape, freeze, fit_height)
+
+    def _setup(self, setup, *args) -> None:
+        if self._records is not None:
+            self.ws.replay(setup, *args)
+        else:
+            setup(self.ws, *args)
+
+
+def _set_widths(ws: Worksheet, widths: tuple[tuple[str, float], ...]) -> None:
+    for column, width in widths:
+        ws.column_dimensions[column].width = width
+
+
+def _set_page(ws: Worksheet, print_area: str, landscape: bool, freeze: str | None,
+              fit_height: int) -> None:
+    ws.print_area = print_area
+    ws.page_setup.paperSize = ws.PAPERSIZE_A4
+    ws.page_setup.orientation = "landscape" if landscape else "portrait"
+    ws.page_setup.fitToWidth = 1
+    ws.page_setup.fitToHeight = fit_height
+    ws.sheet_properties.pageSetUpPr.fitToPage = True
+    ws.page_margins.left = ws.page_margins.right = 0.5
+    ws.page_margins.top = ws.page_margins.bottom = 0.6
+    ws.print_options.horizontalCentered = True
+    ws.oddFooter.center.text = "&A — &P / &N"
+    if freeze:
+        ws.freeze_panes = freeze
+        ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
 
 
 def _plain(value: float | str | np.floating) -> float | str:

@@ -186,6 +186,11 @@ class CellRecord:
                 attributes["quotePrefix"], extra)
 
 
+_REPLAYS: dict[tuple, tuple] = {}
+"""(sheet path, setup, arguments) → what `RecordingWorksheet.replay` logged for them."""
+_MAX_REPLAYS = 1024
+
+
 class RecordingWorksheet(_Probe):
     """A worksheet whose cells are `CellRecord` objects and whose other calls are logged."""
 
@@ -216,6 +221,22 @@ class RecordingWorksheet(_Probe):
 
     def __setitem__(self, ref: str, value: object) -> None:
         self[ref].value = value
+
+    def replay(self, setup, *args) -> None:
+        """``setup(self, *args)``, for a ``setup`` that only sets the sheet's attributes
+        (print setup, column widths), so that what it logs follows from the sheet's
+        place and ``args`` alone: logged once, then repeated from memory."""
+        log = object.__getattribute__(self, "_log")
+        key = (object.__getattribute__(self, "_path"), setup, args)
+        entries = _REPLAYS.get(key)
+        if entries is not None:
+            log.extend(entries)
+            return
+        start = len(log)
+        setup(self, *args)
+        if len(_REPLAYS) >= _MAX_REPLAYS:
+            _REPLAYS.clear()
+        _REPLAYS[key] = tuple(log[start:])
 
     def record_merge(self, ref: str) -> None:
         """``ws.merged_cells.add(CellRange(ref))``, logged."""
