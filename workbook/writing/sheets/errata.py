@@ -12,12 +12,14 @@ from __future__ import annotations
 import math
 import textwrap
 from decimal import Decimal
+from functools import lru_cache
 
 from openpyxl.styles import Alignment
 
 from compass.errata import ERRATA, SEVERITIES_CS, Erratum
 
 from .. import styles
+from ..i18n import LANGUAGES
 from ..layout import BuildContext
 
 __all__ = ["build_errata", "live_rows", "place", "severity_name", "number_text", "row_height"]
@@ -60,6 +62,7 @@ def number_text(value: float, lang: str) -> str:
     return text.replace(".", ",") if lang == "cs" else text
 
 
+@lru_cache(maxsize=1024)  # the live rows' labels: the same for every workbook of a language
 def _lines(text: str, width: float) -> int:
     chars = max(1, int(width * _CHARS_PER_WIDTH))
     return sum(1 if len(part) <= chars  # fits: no need to wrap (most cells)
@@ -114,6 +117,34 @@ def live_rows(ctx: BuildContext) -> list[tuple[str, str, str, float, str, float]
     return [row for row in rows if row[0] in known]
 
 
+@lru_cache(maxsize=len(LANGUAGES) * 2)
+def _listed(lang: str, exercise: bool) -> tuple[tuple[tuple[tuple[str, str], ...], float], ...]:
+    """The list's rows in ``lang``, the same for every workbook: (column, text) of each
+    cell and the row's height."""
+    rows = []
+    summary_width = sum(WIDTHS[c] for c in "EFGH")
+    for erratum in ERRATA:
+        cells = {
+            "A": erratum.key,
+            "B": place(erratum.equation, lang),
+            "C": place(erratum.section, lang),
+            "D": severity_name(erratum, lang),
+        }
+        if exercise:
+            height = max(row_height(cells),
+                         _height(_lines(erratum.text("summary", lang), summary_width)))
+            cells["E"] = erratum.text("summary", lang)
+        else:
+            cells["E"] = erratum.text("printed", lang)
+            cells["F"] = erratum.text("correct", lang)
+            cells["G"] = erratum.text("how_it_shows", lang)
+            cells["H"] = "\n".join(f"{name} = {number_text(value, lang)}"
+                                   for name, value in erratum.numbers.items())
+            height = row_height(cells)
+        rows.append((tuple(cells.items()), height))
+    return tuple(rows)
+
+
 def build_errata(ctx: BuildContext) -> None:
     sh = ctx.new_sheet("errata", ctx.t("sheet.errata"))
     ws = sh.ws
@@ -156,27 +187,8 @@ def build_errata(ctx: BuildContext) -> None:
         sh.merge(f"E{row}:H{row}")
     header_row = row
     row += 1
-    lang = ctx.lang
-    summary_width = sum(WIDTHS[c] for c in "EFGH")
-    for erratum in ERRATA:
-        cells = {
-            "A": erratum.key,
-            "B": place(erratum.equation, lang),
-            "C": place(erratum.section, lang),
-            "D": severity_name(erratum, lang),
-        }
-        if ctx.exercise:
-            height = max(row_height(cells),
-                         _height(_lines(erratum.text("summary", lang), summary_width)))
-            cells["E"] = erratum.text("summary", lang)
-        else:
-            cells["E"] = erratum.text("printed", lang)
-            cells["F"] = erratum.text("correct", lang)
-            cells["G"] = erratum.text("how_it_shows", lang)
-            cells["H"] = "\n".join(f"{name} = {number_text(value, lang)}"
-                                   for name, value in erratum.numbers.items())
-            height = row_height(cells)
-        for column, text in cells.items():  # both styles are top-aligned and wrapped
+    for cells, height in _listed(ctx.lang, ctx.exercise):
+        for column, text in cells:  # both styles are top-aligned and wrapped
             sh.text(f"{column}{row}", text, styles.EQUATION_TOP if column == "A" else styles.NOTE)
         if ctx.exercise:
             sh.merge(f"E{row}:H{row}")
