@@ -14,11 +14,12 @@ from tests.workbook.test_textcells import HOSTILE
 from workbook.writing import recording, styles
 from workbook.writing.layout import BuildContext
 from workbook.writing.ledger import Ledger
-from workbook.writing.recording import RecordingWorkbook
+from workbook.writing.recording import RecordingWorkbook, fingerprint
 
 
 def _write(sheet) -> None:
-    """Texts, values and formulas of every role, each look used more than once."""
+    """Texts, values, formulas and array formulas of every role, each look used more
+    than once."""
     row = 1
     for text in ["Title", "", *HOSTILE, "Title", "x" * 1500, "a\r\nb\x00"]:
         sheet.text(f"A{row}", text, styles.LABEL)
@@ -34,12 +35,16 @@ def _write(sheet) -> None:
         sheet.formula(f"G{row}", f"=E{row}", 2.0, quantity="count", role=role, name=f"n{row}")
         sheet.formula(f"H{row}", '="text"', "text", quantity="count", role=role)
         row += 1
+    for role in ("answer", "computed", "answer"):
+        sheet.array(f"B{row}:D{row + 1}", "=MMULT(D1:E2,D1:F2)", [[1, 2, 3], [4, 5, -0.0]],
+                    quantity="matrix", name=f"m{row}", role=role, kind="matrix")
+        row += 2
     sheet.label(f"A{row}", "sheet.swing", n=24)
     sheet.label(f"B{row}", "sheet.swing", n=24)
 
 
 def _looks(cells) -> dict:
-    return {key: (cell.value, cell.data_type, cell.style, cell.number_format,
+    return {key: (fingerprint(cell.value), cell.data_type, cell.style, cell.number_format,
                   bool(cell.quotePrefix)) for key, cell in cells}
 
 

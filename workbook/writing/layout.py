@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from copy import copy
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 from openpyxl.utils.cell import get_column_letter, range_boundaries
@@ -47,6 +48,7 @@ ROLES = (ANSWER, GIVEN, COMPUTED)
 measured δ), or computed (a check or cross-reference that keeps its formula)."""
 
 
+@lru_cache(maxsize=4096)  # the builders name the same ranges for every student
 def absolute(ref: str) -> str:
     """'B7' → '$B$7', 'B7:B31' → '$B$7:$B$31'."""
     low_col, low_row, high_col, high_row = range_boundaries(ref)
@@ -287,20 +289,23 @@ class Sheet:
         rows, cols = max_row - min_row + 1, max_col - min_col + 1
         values = np.asarray(expected, dtype=float).reshape(rows, cols)
         entries = []
-        answer = role == ANSWER
-        written = not (self.ctx.exercise and answer)
-        for r in range(rows):
-            for c in range(cols):
-                address = cell_ref(min_col + c, min_row + r)
+        ctx, title = self.ctx, self.title
+        written = not (ctx.exercise and role == ANSWER)
+        style = styles.FORMULA if written else styles.ANSWER
+        number_format = styles.FORMATS[kind]
+        for r, row_values in enumerate(values.tolist()):
+            row = min_row + r
+            for c, value in enumerate(row_values):
+                column = min_col + c
+                address = cell_ref(column, row)
                 entry = self._entry(address, name, first_index + r * cols + c, formula,
-                                    float(values[r, c]), quantity, equation, role, self.title)
-                self.ctx.ledger.add(entry)
+                                    value, quantity, equation, role, title)
+                ctx.ledger.add(entry)
                 entries.append(entry)
                 if written:
                     self.cache(address, entry.expected)
-                self.ctx.style(self.cell(address),
-                               styles.ANSWER if self.ctx.exercise and answer else styles.FORMULA,
-                               styles.FORMATS[kind])
+                if self._recorded((row, column), None, "n", style, number_format) is None:
+                    ctx.style(self._cell(row, column), style, number_format)
         if written:
             self.ws[cell_ref(min_col, min_row)] = ArrayFormula(ref, formula)
         return entries
