@@ -79,3 +79,14 @@ def test_print_setup_repeated_from_memory_is_logged_as_made(monkeypatch):
     assert ("sheet0.column_dimensions[\'B\'].width=", "14.5") in first
     assert ("sheet0.print_title_rows=", "'1:5'") in first
     assert ("sheet0.print_area=", "'A1:H41'") in _page_log("A1:H41")
+
+
+def test_pending_points_are_written_by_value_bits():
+    from openpyxl.compat import safe_string
+
+    from workbook.writing.recording import PendingPoints
+
+    for values in ([0.0, 1.5], [-0.0, 1.5], [0.0, 1.5], [2, 1.5], [1e-300, 1 / 3, 1e16]):
+        expected = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
+                           for i, v in enumerate(values))
+        assert PendingPoints(values).points == expected.encode()

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import re
+from array import array
 from collections.abc import Iterator
 from functools import lru_cache
 
@@ -268,8 +269,21 @@ class PendingPoints(NumData):
     def __init__(self, values: list[float]) -> None:
         super().__init__(formatCode="General", ptCount=len(values))
         self.values = values
-        self.points = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
-                              for i, v in enumerate(values)).encode()
+        if all(type(v) is float for v in values) and all(map(math.isfinite, values)):
+            # Keyed on the bits, not on equality, which makes -0.0 ("-0") of 0.0 ("0").
+            self.points = _float_points(array("d", values).tobytes())
+        else:
+            self.points = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
+                                  for i, v in enumerate(values)).encode()
+
+
+_FLOAT_POINT = '<pt idx="%d"><v>%.16g</v></pt>'.__mod__
+"""A point of (index, finite float), its value as ``safe_string`` writes it."""
+
+
+@lru_cache(maxsize=256)  # the series of headings ψ are the same for many students
+def _float_points(packed: bytes) -> bytes:
+    return "".join(map(_FLOAT_POINT, enumerate(array("d", packed)))).encode()
 
 
 _END_OF_CACHE = re.compile(rb"</(?:[A-Za-z0-9_]+:)?numCache>")
