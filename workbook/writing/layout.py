@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from copy import copy
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 from openpyxl.utils.cell import get_column_letter, range_boundaries
@@ -27,8 +28,14 @@ from . import styles
 from .i18n import equation_text, label
 from .ledger import Ledger, LedgerEntry
 from .quantities import QUANTITIES, quantity_named
-from .recording import RecordingWorkbook, RecordingWorksheet, cell_coordinates
-from .textcells import write_text
+from .recording import (
+    CellRecord,
+    RecordingWorkbook,
+    RecordingWorksheet,
+    cell_coordinates,
+    data_type_of,
+)
+from .textcells import text_cell, write_text
 
 __all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
            "cell_ref"]
@@ -41,6 +48,7 @@ ROLES = (ANSWER, GIVEN, COMPUTED)
 measured δ), or computed (a check or cross-reference that keeps its formula)."""
 
 
+@lru_cache(maxsize=4096)  # the builders name the same ranges for every student
 def absolute(ref: str) -> str:
     """'B7' → '$B$7', 'B7:B31' → '$B$7:$B$31'."""
     low_col, low_row, high_col, high_row = range_boundaries(ref)
@@ -139,6 +147,8 @@ class Sheet:
         self.ctx = ctx
         self.ws = ws
         self._cell = ws.cell  # a builder asks for thousands of cells
+        self._records = ws.cells if isinstance(ws, RecordingWorksheet) else None
+        self._looks = ctx._styles  # noqa: SLF001
 
     @property
     def title(self) -> str:
@@ -149,8 +159,29 @@ class Sheet:
         return self._cell(*cell_coordinates(ref))
 
     # -- plain cells -------------------------------------------------------------------
+    def _recorded(self, key: tuple[int, int], value: object, data_type: str, style: str,
+                  number_format: str, quote: bool = False) -> CellRecord | None:
+        """On a recording, the new cell at ``key`` holding ``value`` in a look the build
+        has already given a cell with nothing else set: what the general path (a cell,
+        its value, `BuildContext.style`) makes, made at once.  None otherwise."""
+        records = self._records
+        if records is None or key in records:
+            return None
+        look = self._looks.get((style, number_format))
+        if look is None or look[2] or look[3]:  # unknown, or with a quote prefix or more
+            return None
+        record = records[key] = CellRecord(value, data_type, style, number_format, quote)
+        return record
+
     def text(self, ref: str, text: str, style: str | None = None):
-        cell = write_text(self._cell(*cell_coordinates(ref)), text)
+        key = cell_coordinates(ref)
+        if style and self._records is not None:
+            value, quote = text_cell(text)
+            record = self._recorded(key, value, "n" if value is None else "s", style,
+                                    "General", quote)
+            if record is not None:
+                return record
+        cell = write_text(self._cell(*key), text)
         if style:
             quote = cell.quotePrefix
             self.ctx.style(cell, style)
@@ -162,9 +193,15 @@ class Sheet:
         return self.text(ref, self.ctx.t(key, **values), style)
 
     def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
-        cell = self.cell(ref)
-        cell.value = float(value) if isinstance(value, _FLOATS) else value
-        self.ctx.style(cell, style, styles.FORMATS[kind])
+        key = cell_coordinates(ref)
+        value = float(value) if isinstance(value, _FLOATS) else value
+        number_format = styles.FORMATS[kind]
+        record = self._recorded(key, value, data_type_of(value), style, number_format)
+        if record is not None:
+            return record
+        cell = self._cell(*key)
+        cell.value = value
+        self.ctx.style(cell, style, number_format)
         return cell
 
     def plain_formula(self, ref: str, formula: str, style: str = styles.FORMULA,
@@ -196,18 +233,23 @@ class Sheet:
         ctx.ledger.add(entry)
         if role == GIVEN and name:
             ctx.ledger.declare_given(name)
-        cell = self._cell(*cell_coordinates(ref))
+        key = cell_coordinates(ref)
         exercise = ctx.mode == "exercise"
-        if exercise and role == ANSWER:
-            style = styles.ANSWER
+        blank = exercise and role == ANSWER
+        if blank:
+            value, style = None, styles.ANSWER
         elif exercise and role == GIVEN:
-            cell.value = entry.expected
-            style = styles.GIVEN
+            value, style = entry.expected, styles.GIVEN
         else:
-            cell.value = formula
+            value = formula
             self.cache(ref, entry.expected)
             style = styles.GIVEN if role == GIVEN else styles.FORMULA
-        ctx.style(cell, style, styles.FORMATS[kind])
+        number_format = styles.FORMATS[kind]
+        if self._recorded(key, value, data_type_of(value), style, number_format) is None:
+            cell = self._cell(*key)
+            if not blank:
+                cell.value = value
+            ctx.style(cell, style, number_format)
         return entry
 
     def _entry(self, ref: str, name: str, index: int, formula: str, expected,
@@ -247,20 +289,23 @@ class Sheet:
         rows, cols = max_row - min_row + 1, max_col - min_col + 1
         values = np.asarray(expected, dtype=float).reshape(rows, cols)
         entries = []
-        answer = role == ANSWER
-        written = not (self.ctx.exercise and answer)
-        for r in range(rows):
-            for c in range(cols):
-                address = cell_ref(min_col + c, min_row + r)
+        ctx, title = self.ctx, self.title
+        written = not (ctx.exercise and role == ANSWER)
+        style = styles.FORMULA if written else styles.ANSWER
+        number_format = styles.FORMATS[kind]
+        for r, row_values in enumerate(values.tolist()):
+            row = min_row + r
+            for c, value in enumerate(row_values):
+                column = min_col + c
+                address = cell_ref(column, row)
                 entry = self._entry(address, name, first_index + r * cols + c, formula,
-                                    float(values[r, c]), quantity, equation, role, self.title)
-                self.ctx.ledger.add(entry)
+                                    value, quantity, equation, role, title)
+                ctx.ledger.add(entry)
                 entries.append(entry)
                 if written:
                     self.cache(address, entry.expected)
-                self.ctx.style(self.cell(address),
-                               styles.ANSWER if self.ctx.exercise and answer else styles.FORMULA,
-                               styles.FORMATS[kind])
+                if self._recorded((row, column), None, "n", style, number_format) is None:
+                    ctx.style(self._cell(row, column), style, number_format)
         if written:
             self.ws[cell_ref(min_col, min_row)] = ArrayFormula(ref, formula)
         return entries
@@ -297,26 +342,40 @@ class Sheet:
             self.text(cell_ref(first_col + offset, row), text, styles.HEADER)
 
     def widths(self, widths: Mapping[str, float]) -> None:
-        for column, width in widths.items():
-            self.ws.column_dimensions[column].width = width
+        self._setup(_set_widths, tuple(widths.items()))
 
     def page(self, print_area: str, *, landscape: bool = True, freeze: str | None = None,
              fit_height: int = 0) -> None:
         """Print setup: A4, landscape, fit to one page wide; frozen panes."""
-        ws = self.ws
-        ws.print_area = print_area
-        ws.page_setup.paperSize = ws.PAPERSIZE_A4
-        ws.page_setup.orientation = "landscape" if landscape else "portrait"
-        ws.page_setup.fitToWidth = 1
-        ws.page_setup.fitToHeight = fit_height
-        ws.sheet_properties.pageSetUpPr.fitToPage = True
-        ws.page_margins.left = ws.page_margins.right = 0.5
-        ws.page_margins.top = ws.page_margins.bottom = 0.6
-        ws.print_options.horizontalCentered = True
-        ws.oddFooter.center.text = "&A — &P / &N"
-        if freeze:
-            ws.freeze_panes = freeze
-            ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
+        self._setup(_set_page, print_area, landscape, freeze, fit_height)
+
+    def _setup(self, setup, *args) -> None:
+        if self._records is not None:
+            self.ws.replay(setup, *args)
+        else:
+            setup(self.ws, *args)
+
+
+def _set_widths(ws: Worksheet, widths: tuple[tuple[str, float], ...]) -> None:
+    for column, width in widths:
+        ws.column_dimensions[column].width = width
+
+
+def _set_page(ws: Worksheet, print_area: str, landscape: bool, freeze: str | None,
+              fit_height: int) -> None:
+    ws.print_area = print_area
+    ws.page_setup.paperSize = ws.PAPERSIZE_A4
+    ws.page_setup.orientation = "landscape" if landscape else "portrait"
+    ws.page_setup.fitToWidth = 1
+    ws.page_setup.fitToHeight = fit_height
+    ws.sheet_properties.pageSetUpPr.fitToPage = True
+    ws.page_margins.left = ws.page_margins.right = 0.5
+    ws.page_margins.top = ws.page_margins.bottom = 0.6
+    ws.print_options.horizontalCentered = True
+    ws.oddFooter.center.text = "&A — &P / &N"
+    if freeze:
+        ws.freeze_panes = freeze
+        ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
 
 
 def _plain(value: float | str | np.floating) -> float | str:

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import re
+from array import array
 from collections.abc import Iterator
 from functools import lru_cache
 
@@ -34,7 +35,7 @@ from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.xml.functions import tostring
 
 __all__ = ["CellRecord", "PendingPoints", "RecordedChart", "RecordingWorkbook", "RecordingWorksheet",
-           "chart_skeleton", "fingerprint", "same_value"]
+           "chart_skeleton", "data_type_of", "fingerprint", "same_value"]
 
 _PLAIN = (bool, str, type(None), *NUMERIC_TYPES)
 cell_coordinates = lru_cache(maxsize=1 << 16)(coordinate_to_tuple)
@@ -109,8 +110,17 @@ class _Probe:
         return True
 
 
-def _data_type(value: object) -> str:
+def data_type_of(value: object) -> str:
     """The data type openpyxl gives a cell for ``value`` (``Cell._bind_value``)."""
+    kind = type(value)  # the common types first
+    if kind is float or kind is int or value is None:
+        return "n"
+    if kind is str:
+        return "f" if value.startswith("=") and len(value) > 1 else "s"
+    return _data_type(value)
+
+
+def _data_type(value: object) -> str:
     if value is None or isinstance(value, NUMERIC_TYPES) and not isinstance(value, bool):
         return "n"
     if isinstance(value, bool):
@@ -130,12 +140,13 @@ class CellRecord:
 
     # A record refers to no workbook or sheet: a recording holds no reference cycle, so it
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
-    def __init__(self) -> None:
-        self._value = None
-        self.data_type = "n"
-        self.style = "Normal"
-        self.number_format = "General"
-        self.quotePrefix = False
+    def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
+                 number_format: str = "General", quote_prefix: bool = False) -> None:
+        self._value = value
+        self.data_type = data_type
+        self.style = style
+        self.number_format = number_format
+        self.quotePrefix = quote_prefix
 
     @property
     def value(self) -> object:
@@ -144,13 +155,7 @@ class CellRecord:
     @value.setter
     def value(self, value: object) -> None:
         self._value = value
-        kind = type(value)  # the common types first, as `_data_type` decides them
-        if kind is float or kind is int or value is None:
-            self.data_type = "n"
-        elif kind is str:
-            self.data_type = "f" if value.startswith("=") and len(value) > 1 else "s"
-        else:
-            self.data_type = _data_type(value)
+        self.data_type = data_type_of(value)
 
     @property
     def _style(self) -> tuple:
@@ -180,6 +185,11 @@ class CellRecord:
             tuple((k, fingerprint(v)) for k, v in self._extra())
         return (kind, attributes["style"], attributes["number_format"],
                 attributes["quotePrefix"], extra)
+
+
+_REPLAYS: dict[tuple, tuple] = {}
+"""(sheet path, setup, arguments) → what `RecordingWorksheet.replay` logged for them."""
+_MAX_REPLAYS = 1024
 
 
 class RecordingWorksheet(_Probe):
@@ -213,6 +223,22 @@ class RecordingWorksheet(_Probe):
     def __setitem__(self, ref: str, value: object) -> None:
         self[ref].value = value
 
+    def replay(self, setup, *args) -> None:
+        """``setup(self, *args)``, for a ``setup`` that only sets the sheet's attributes
+        (print setup, column widths), so that what it logs follows from the sheet's
+        place and ``args`` alone: logged once, then repeated from memory."""
+        log = object.__getattribute__(self, "_log")
+        key = (object.__getattribute__(self, "_path"), setup, args)
+        entries = _REPLAYS.get(key)
+        if entries is not None:
+            log.extend(entries)
+            return
+        start = len(log)
+        setup(self, *args)
+        if len(_REPLAYS) >= _MAX_REPLAYS:
+            _REPLAYS.clear()
+        _REPLAYS[key] = tuple(log[start:])
+
     def record_merge(self, ref: str) -> None:
         """``ws.merged_cells.add(CellRange(ref))``, logged."""
         path = object.__getattribute__(self, "_path")
@@ -243,8 +269,21 @@ class PendingPoints(NumData):
     def __init__(self, values: list[float]) -> None:
         super().__init__(formatCode="General", ptCount=len(values))
         self.values = values
-        self.points = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
-                              for i, v in enumerate(values)).encode()
+        if all(type(v) is float for v in values) and all(map(math.isfinite, values)):
+            # Keyed on the bits, not on equality, which makes -0.0 ("-0") of 0.0 ("0").
+            self.points = _float_points(array("d", values).tobytes())
+        else:
+            self.points = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
+                                  for i, v in enumerate(values)).encode()
+
+
+_FLOAT_POINT = '<pt idx="%d"><v>%.16g</v></pt>'.__mod__
+"""A point of (index, finite float), its value as ``safe_string`` writes it."""
+
+
+@lru_cache(maxsize=256)  # the series of headings ψ are the same for many students
+def _float_points(packed: bytes) -> bytes:
+    return "".join(map(_FLOAT_POINT, enumerate(array("d", packed)))).encode()
 
 
 _END_OF_CACHE = re.compile(rb"</(?:[A-Za-z0-9_]+:)?numCache>")
