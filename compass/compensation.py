@@ -10,12 +10,20 @@ and beside them the corrected definitions.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from ._checks import finite_array
 from .errors import InputError
-from .fitting import Fit, PolynomialBasis, SolverComparison, compare_polynomial_solvers, fit
+from .fitting import (
+    Fit,
+    PolynomialBasis,
+    SolverComparison,
+    compare_polynomial_solvers,
+    fit,
+    normal_equations_condition,
+)
 
 __all__ = [
     "CompensationTable",
@@ -97,7 +105,19 @@ class Compensation:
     table: CompensationTable
     thesis: ThesisMetrics
     corrected: CorrectedMetrics
-    solvers: SolverComparison
+
+    @cached_property
+    def solvers(self) -> SolverComparison:
+        """The fit solved again by eq. 6.4's normal equations, beside the stable one.
+
+        Solved when first asked for: an exercise shows only `normal_condition_number`.
+        """
+        return compare_polynomial_solvers(self.table.psi, self.table.delta, self.order_used)
+
+    @property
+    def normal_condition_number(self) -> float:
+        """The condition number of eq. 6.4's matrix for these headings (``solvers.normal``'s)."""
+        return normal_equations_condition(self.table.psi, self.order_used)
 
     @property
     def coefficients_descending(self) -> np.ndarray:
@@ -187,5 +207,4 @@ def compensate(psi_deg, delta_deg, order: int = 6, *, reduce_order: bool = False
         table=table,
         thesis=thesis_metrics(table),
         corrected=corrected_metrics(table),
-        solvers=compare_polynomial_solvers(psi, delta, order_used),
     )

@@ -12,6 +12,7 @@ import math
 import warnings
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -28,6 +29,7 @@ __all__ = [
     "Fit",
     "fit",
     "normal_equations_matrix",
+    "normal_equations_condition",
     "fit_normal_equations",
     "SolverComparison",
     "compare_polynomial_solvers",
@@ -269,6 +271,21 @@ def normal_equations_matrix(x, order: int) -> np.ndarray:
     return np.array([[np.sum(x ** (j + m)) for m in powers] for j in powers])
 
 
+def normal_equations_condition(x, order: int) -> float:
+    """The condition number of eq. 6.4's matrix (`normal_equations_matrix`) for headings ``x``.
+
+    It depends on the headings alone, which every student's swing of N headings shares:
+    it is computed once per headings and order.
+    """
+    x = finite_array("x", x)
+    return _condition_of_headings(x.tobytes(), order)
+
+
+@lru_cache(maxsize=64)
+def _condition_of_headings(x_bytes: bytes, order: int) -> float:
+    return float(np.linalg.cond(normal_equations_matrix(np.frombuffer(x_bytes), order)))
+
+
 def fit_normal_equations(x, y, order: int) -> Fit:
     """Polynomial fit solved exactly as eq. 6.4 prints it: p = M⁻¹·(Σ x^j·y).
 
@@ -287,7 +304,7 @@ def fit_normal_equations(x, y, order: int) -> Fit:
     matrix = normal_equations_matrix(x, order)
     right = np.array([np.sum(x**j * y) for j in range(order + 1)])
     coefficients = np.linalg.solve(matrix, right)
-    condition = float(np.linalg.cond(matrix))
+    condition = normal_equations_condition(x, order)
     residuals = y - basis.design_matrix(x) @ coefficients
     return Fit(basis, coefficients, order + 1, condition, residuals)
 

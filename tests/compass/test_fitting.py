@@ -8,6 +8,8 @@ import warnings
 import numpy as np
 import pytest
 
+from compass.compensation import compensate
+from compass.deviation import swing_headings_deg
 from compass.errors import IllConditionedWarning, NonFiniteInputError, UnderdeterminedFitError
 from compass.fitting import (
     ILL_CONDITIONED,
@@ -17,6 +19,7 @@ from compass.fitting import (
     compare_polynomial_solvers,
     fit,
     fit_normal_equations,
+    normal_equations_condition,
     normal_equations_matrix,
 )
 
@@ -120,3 +123,17 @@ def test_the_normal_equations_of_eq_6_4_are_reported_not_warned_about(appendix2)
         warnings.simplefilter("error", IllConditionedWarning)
         normal = fit_normal_equations(appendix2["psi_deg"], appendix2["delta_deg"], 6)
     assert normal.ill_conditioned
+
+
+@pytest.mark.parametrize("n_headings", [4, 8, 12, 24])
+def test_the_condition_number_of_eq_6_4_is_that_of_its_matrix(n_headings):
+    # numpy's cond of the power-sum matrix, computed here; the compensation reports the same
+    # number whether or not its normal-equation fit has been solved.
+    psi = swing_headings_deg(n_headings)
+    order = min(6, n_headings)
+    expected = float(np.linalg.cond(normal_equations_matrix(psi, order)))
+    assert normal_equations_condition(psi, order) == expected
+    comp = compensate(psi, np.sin(np.radians(psi)), 6, reduce_order=True)
+    assert comp.normal_condition_number == expected
+    assert comp.solvers.normal.condition_number == expected
+    assert comp.solvers.stable.coefficients.tolist() == comp.fit.coefficients.tolist()

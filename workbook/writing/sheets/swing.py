@@ -228,7 +228,7 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
                        role="computed", kind="coef")
     note_row = coef_row + 7
     sh.label(f"J{note_row}", "coef.note", styles.NOTE,
-             cond=float(comp.solvers.normal.condition_number),
+             cond=comp.normal_condition_number,
              scaled=float(comp.fit.condition_number))
     sh.merge(f"J{note_row}:L{note_row + 2}")
     row = note_row + 3
