@@ -48,7 +48,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._checks import finite_array, finite_scalar
-from .attitude import accelerations
+from .attitude import accelerations, heading_matrix, pitch_matrix, roll_matrix
 from .correction import wrap_180
 from .deviation import DeviationCoefficients
 from .errors import InputError, ZeroHorizontalFieldError
@@ -243,6 +243,19 @@ class CalibrationRun:
     noise_std: float
 
 
+def _body_fields(heading, pitch, roll, total: float, inclination_deg: float) -> np.ndarray:
+    """`compass.heading.simulate_body_field` at many attitudes, as (N, 3, 1) columns.
+
+    The same matrices and the same products, A^γ·A^ϑ, then ·R_ψ, then ·I, each of
+    them a stack multiplied matrix by matrix in one call, so the numbers are those of
+    the one-attitude function to the bit.
+    """
+    rolls = np.array([roll_matrix(gamma) for gamma in roll.tolist()])
+    pitches = np.array([pitch_matrix(theta) for theta in pitch.tolist()])
+    headings = np.array([heading_matrix(psi) for psi in heading.tolist()])
+    return rolls @ pitches @ headings @ earth_field_vector(total, inclination_deg)[:, None]
+
+
 def symmetric_soft_iron(xx: float, yy: float, zz: float, xy: float, xz: float,
                         yz: float) -> tuple[tuple[float, float, float], ...]:
     """A symmetric soft-iron matrix S from its six elements (the form an ellipsoid fit
@@ -278,9 +291,7 @@ def simulate_calibration_run(model: IronModel, n_samples: int, *, total: float =
     heading = rng.uniform(0.0, 360.0, n_samples)
     pitch = rng.uniform(-min(tilt, 85.0), min(tilt, 85.0), n_samples)
     roll = rng.uniform(-tilt, tilt, n_samples)
-    soft = np.eye(3) + model.S
-    samples = np.array([soft @ simulate_body_field(psi, theta, gamma, total, inclination_deg)
-                        for psi, theta, gamma in zip(heading, pitch, roll, strict=True)])
-    samples = samples + model.h + noise * rng.standard_normal((n_samples, 3))
+    samples = (np.eye(3) + model.S) @ _body_fields(heading, pitch, roll, total, inclination_deg)
+    samples = samples[:, :, 0] + model.h + noise * rng.standard_normal((n_samples, 3))
     acc = np.array([accelerations(theta, gamma) for theta, gamma in zip(pitch, roll, strict=True)])
     return CalibrationRun(samples, heading, pitch, roll, acc[:, 0], acc[:, 1], noise)

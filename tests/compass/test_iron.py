@@ -7,13 +7,16 @@ import math
 import numpy as np
 import pytest
 
+from compass.attitude import accelerations
 from compass.errors import InputError
+from compass.heading import simulate_body_field
 from compass.iron import (
     IronModel,
     approximate_coefficients,
     deviation_curve_deg,
     exact_deviation_deg,
     fit_iron_deviation,
+    simulate_calibration_run,
     smith_parameters,
 )
 
@@ -129,3 +132,20 @@ def test_many_headings_at_once_are_the_heading_chain_at_each():
                   for p in psi]
     np.testing.assert_allclose(compass_heading_deg(psi, model, 40.0, 65.7), one_by_one,
                                rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("seed", [0, 7, 2024])
+def test_a_calibration_run_reads_what_the_sensors_read_at_each_attitude(seed):
+    # Each sample worked alone (b = (I + S)·simulate_body_field + h, the noise drawn after
+    # the attitudes from the same generator): the run's samples are these, to the bit.
+    run = simulate_calibration_run(GENERAL, 25, total=40.0, inclination_deg=66.0,
+                                   noise_std=0.1, max_tilt_deg=120.0, seed=seed)
+    rng = np.random.default_rng(seed)
+    for _ in range(3):
+        rng.uniform(size=25)
+    noise = 0.1 * rng.standard_normal((25, 3))
+    soft = np.eye(3) + GENERAL.S
+    for k, (psi, theta, gamma) in enumerate(zip(run.heading, run.pitch, run.roll, strict=True)):
+        alone = soft @ simulate_body_field(psi, theta, gamma, 40.0, 66.0) + GENERAL.h + noise[k]
+        assert run.samples[k].tolist() == alone.tolist()
+        assert (run.a_x[k], run.a_y[k]) == accelerations(theta, gamma)
