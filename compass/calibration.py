@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -211,6 +212,11 @@ def fit_ellipsoid(samples, elements: int = 10) -> Calibration:
     PoorCoverageError
         If the corrected directions cover less of the sphere than `MIN_COVERAGE`.
     """
+    return _fit_and_root(samples, elements)[0]
+
+
+def _fit_and_root(samples, elements: int) -> tuple[Calibration, list]:
+    """`fit_ellipsoid`, and the Denman–Beavers pairs it took W⁻¹ from."""
     if elements not in ELEMENTS:
         raise InputError(f"elements must be one of {ELEMENTS}, got {elements!r}")
     b = _samples(samples)
@@ -269,7 +275,7 @@ def fit_ellipsoid(samples, elements: int = 10) -> Calibration:
             f"the samples' directions cover too little of the sphere (coverage {coverage:.3f}, "
             f"below {MIN_COVERAGE}); record more attitudes or use the 4-element fit")
     magnitude = np.linalg.norm(corrected, axis=1)
-    return Calibration(
+    calibration = Calibration(
         elements=elements,
         offset=offset,
         soft_iron_inverse=soft_iron_inverse,
@@ -282,6 +288,7 @@ def fit_ellipsoid(samples, elements: int = 10) -> Calibration:
         ellipsoid=ellipsoid,
         n_samples=n,
     )
+    return calibration, pairs
 
 
 def level_heading_deg(field) -> np.ndarray:
@@ -307,10 +314,13 @@ class CalibrationStudy:
 
     ``run`` and ``calibration``: the 3-D calibration run and its 10-element fit, with the
     Denman–Beavers ``sqrt_pairs``; ``swing_psi``/``swing_delta``: a level swing of
-    `SWING_HEADINGS` headings read with the same sensor noise, and ``swing_fit`` its
-    harmonic fit (A..E).  On ψ = 0…359°: ``true_deviation`` (the aircraft's exact δ),
-    ``swing_error`` = true δ − fitted δ (what the swing's compensation leaves) and
-    ``calibrated_error`` = heading from W⁻¹(b − V) − ψ.
+    `SWING_HEADINGS` headings read with the same sensor ``noise`` (drawn from ``seed``), and
+    ``swing_fit`` its harmonic fit (A..E).  On ψ = 0…359° (``grid_deg``):
+    ``true_deviation`` (the aircraft's exact δ), ``swing_error`` = true δ − fitted δ (what
+    the swing's compensation leaves) and ``calibrated_error`` = heading from W⁻¹(b − V) − ψ.
+
+    The swing and the grid are worked when first asked for: an exercise's sheet shows the
+    calibration only (the comparison needs the true iron, which the student is to find).
     """
 
     model: object
@@ -319,13 +329,58 @@ class CalibrationStudy:
     run: object
     calibration: Calibration
     sqrt_pairs: list
-    swing_psi: np.ndarray
-    swing_delta: np.ndarray
-    swing_fit: object
-    grid_deg: np.ndarray
-    true_deviation: np.ndarray
-    swing_error: np.ndarray
-    calibrated_error: np.ndarray
+    noise: float
+    seed: object
+
+    @cached_property
+    def _swing(self) -> tuple[np.ndarray, np.ndarray, object]:
+        from .correction import wrap_180
+        from .fitting import HarmonicBasis, fit
+        from .iron import measured_fields
+
+        psi = np.arange(SWING_HEADINGS) * (360.0 / SWING_HEADINGS)
+        rng = np.random.default_rng(self.seed)
+        readings = measured_fields(psi, self.model, self.total, self.inclination_deg)
+        readings = readings + self.noise * rng.standard_normal(readings.shape)
+        delta = np.round(wrap_180(level_heading_deg(readings) - psi), SAMPLE_DECIMALS)
+        return psi, delta, fit(HarmonicBasis(SWING_ORDER), psi, delta)
+
+    @property
+    def swing_psi(self) -> np.ndarray:
+        return self._swing[0]
+
+    @property
+    def swing_delta(self) -> np.ndarray:
+        return self._swing[1]
+
+    @property
+    def swing_fit(self):
+        return self._swing[2]
+
+    @cached_property
+    def grid_deg(self) -> np.ndarray:
+        return np.arange(360.0)
+
+    @cached_property
+    def true_deviation(self) -> np.ndarray:
+        from .iron import deviation_curve_deg
+
+        return deviation_curve_deg(self.grid_deg, self.model, self.total, self.inclination_deg)
+
+    @cached_property
+    def swing_error(self) -> np.ndarray:
+        from .fitting import HarmonicBasis
+
+        fitted = HarmonicBasis(SWING_ORDER).design_matrix(self.grid_deg) @ self.swing_fit.coefficients
+        return self.true_deviation - fitted
+
+    @cached_property
+    def calibrated_error(self) -> np.ndarray:
+        from .correction import wrap_180
+        from .iron import measured_fields
+
+        fields = measured_fields(self.grid_deg, self.model, self.total, self.inclination_deg)
+        return wrap_180(level_heading_deg(self.calibration.correct(fields)) - self.grid_deg)
 
     @staticmethod
     def _rms(values: np.ndarray) -> float:
@@ -361,9 +416,7 @@ def solve_calibration(scenario) -> CalibrationStudy:
     The field is the scenario's (total in A/m, inclination); the iron and noise are its
     `CalibrationPlan`'s; the noise seeds follow the swing's seed.
     """
-    from .correction import wrap_180
-    from .fitting import HarmonicBasis, fit
-    from .iron import deviation_curve_deg, measured_fields, simulate_calibration_run
+    from .iron import simulate_calibration_run
 
     plan = scenario.calibration
     total, inclination = scenario.field.total_A_per_m, scenario.field.inclination_deg
@@ -376,21 +429,9 @@ def solve_calibration(scenario) -> CalibrationStudy:
     # Readings as the sheet shows them (6 decimals of A/m, a logger's resolution), so that
     # the workbook's given samples are exactly the ones fitted.
     run = replace(run, samples=np.round(run.samples, SAMPLE_DECIMALS))
-    calibration = fit_ellipsoid(run.samples, 10)
-    psi = np.arange(SWING_HEADINGS) * (360.0 / SWING_HEADINGS)
-    rng = np.random.default_rng([seed, 2])
-    readings = measured_fields(psi, iron_scaled, total, inclination)
-    readings = readings + plan.noise_A_per_m * rng.standard_normal(readings.shape)
-    delta = np.round(wrap_180(level_heading_deg(readings) - psi), SAMPLE_DECIMALS)
-    swing_fit = fit(HarmonicBasis(SWING_ORDER), psi, delta)
-    grid = np.arange(360.0)
-    true_deviation = deviation_curve_deg(grid, iron_scaled, total, inclination)
-    fitted = HarmonicBasis(SWING_ORDER).design_matrix(grid) @ swing_fit.coefficients
-    fields = measured_fields(grid, iron_scaled, total, inclination)
-    calibrated = wrap_180(level_heading_deg(calibration.correct(fields)) - grid)
-    return CalibrationStudy(iron_scaled, total, inclination, run, calibration,
-                            denman_beavers(calibration.ellipsoid), psi, delta, swing_fit, grid,
-                            true_deviation, true_deviation - fitted, calibrated)
+    calibration, pairs = _fit_and_root(run.samples, 10)
+    return CalibrationStudy(iron_scaled, total, inclination, run, calibration, pairs,
+                            plan.noise_A_per_m, [seed, 2])
 
 
 _MAX_CSV_ROWS = 100_000
