@@ -166,7 +166,8 @@ def turn_table(bank_deg: float, headings_deg, inclination_deg: float, total: flo
 
     What does not depend on the heading (the accelerations, the DDU's attitude, its
     levelling matrix, the earth field) is worked once; each heading then goes through
-    the very operations `turn_reading` applies, so the numbers are the same to the bit.
+    the very operations `turn_reading` applies (its matrices stacked, multiplied matrix
+    by matrix in one numpy call each), so the numbers are the same to the bit.
 
     Returns
     -------
@@ -179,13 +180,11 @@ def turn_table(bank_deg: float, headings_deg, inclination_deg: float, total: flo
     _, body_from_level, _, pitch, roll = _in_the_turn(bank, gravity)
     levelling = attitude.body2earth_matrix(pitch, roll)  # heading.levelled_field's C
     field = earth_field_vector(total, incl)
-    readings, errors = [], []
-    for psi in headings.tolist():
-        b_body = body_from_level @ attitude.heading_matrix(psi) @ field
-        reading = heading.heading_from_levelled_deg(levelling @ b_body)
-        readings.append(reading)
-        errors.append(float(wrap_180(reading - psi)))
-    return np.array(readings), np.array(errors)
+    rotations = np.array([attitude.heading_matrix(psi) for psi in headings.tolist()])
+    b_body = body_from_level @ rotations.reshape(-1, 3, 3) @ field
+    levelled = (levelling @ b_body[:, :, None])[:, :, 0]
+    readings = np.array([heading.heading_from_levelled_deg(h) for h in levelled])
+    return readings, wrap_180(readings - headings)
 
 
 def turn_error_deg(bank_deg: float, headings_deg, inclination_deg: float) -> np.ndarray:
