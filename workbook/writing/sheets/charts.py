@@ -157,13 +157,18 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
     return points
 
 
+_UNCACHED = object()  # a cell with no cached value: its own value is read
+
+
 def _values(ctx: BuildContext, ws, col: int, first: int, last: int) -> list[float] | None:
     cached = ctx.cached.get(ws.title, {})
     values = []
     letter = cell_ref(col, 1)[:-1]
     cell = ws.cell
     for row in range(first, last + 1):
-        value = cached.get(f"{letter}{row}", cell(row, col).value)
+        value = cached.get(f"{letter}{row}", _UNCACHED)
+        if value is _UNCACHED:
+            value = cell(row, col).value
         if isinstance(value, bool) or not isinstance(value, int | float):
             return None
         values.append(float(value))
