@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import cache
 
 from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import NumData
@@ -160,16 +161,22 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
 _UNCACHED = object()  # a cell with no cached value: its own value is read
 
 
+@cache
+def _column_refs(col: int, first: int, last: int) -> tuple[str, ...]:
+    letter = cell_ref(col, 1)[:-1]
+    return tuple(f"{letter}{row}" for row in range(first, last + 1))
+
+
 def _values(ctx: BuildContext, ws, col: int, first: int, last: int) -> list[float] | None:
     cached = ctx.cached.get(ws.title, {})
     values = []
-    letter = cell_ref(col, 1)[:-1]
     cell = ws.cell
-    for row in range(first, last + 1):
-        value = cached.get(f"{letter}{row}", _UNCACHED)
+    for row, ref in enumerate(_column_refs(col, first, last), start=first):
+        value = cached.get(ref, _UNCACHED)
         if value is _UNCACHED:
             value = cell(row, col).value
-        if isinstance(value, bool) or not isinstance(value, int | float):
+        if type(value) is not float and (isinstance(value, bool)
+                                         or not isinstance(value, int | float)):
             return None
         values.append(float(value))
     return values
