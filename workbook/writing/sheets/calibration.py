@@ -55,6 +55,12 @@ def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str,
 
 
 @cache
+def _sample_cells(row: int) -> tuple[str, str, str]:
+    """The cells of x, y, z of sample row ``row``."""
+    return f"B{row}", f"C{row}", f"D{row}"
+
+
+@cache
 def _design_formulas(row: int) -> tuple[tuple[str, str, str], ...]:
     """(cell, formula, defined name) of the design columns E…J of sample row ``row``."""
     b, c, d = f"$B{row}", f"$C{row}", f"$D{row}"
@@ -73,8 +79,8 @@ def _samples(sh: Sheet, study, n: int) -> int:
     for i, (x, y, z) in enumerate(np.asarray(study.run.samples, dtype=float).tolist()):
         row = _TOP + i
         sh.value(f"A{row}", i + 1, styles.LABEL, "int")
-        for col, value in enumerate((x, y, z), start=2):
-            sh.value(cell_ref(col, row), value, styles.GIVEN, "field")
+        for ref, value in zip(_sample_cells(row), (x, y, z), strict=True):
+            sh.value(ref, value, styles.GIVEN, "field")
         values = (x * x + y * y - 2 * z * z, x * x - 2 * y * y + z * z, x * y, x * z, y * z,
                   x * x + y * y + z * z)
         for (ref, formula, name), value in zip(_design_formulas(row), values, strict=True):
@@ -143,6 +149,23 @@ def _fit(sh: Sheet, study, top: int, last: int) -> int:
     return row + 4
 
 
+@cache
+def _sqrt_steps(start: int) -> tuple[tuple[int, str, str, str, str], ...]:
+    """(row, Y range, its formula, Z range, its formula) of each Denman–Beavers step after
+    the start pair Y₀, Z₀ at rows ``start``…``start`` + 2."""
+    y_prev = f"{cell_ref(2, start)}:{cell_ref(4, start + 2)}"
+    z_prev = f"{cell_ref(6, start)}:{cell_ref(8, start + 2)}"
+    steps = []
+    for step in range(1, SQRT_ITERATIONS + 1):
+        row = start + 3 * step
+        y_ref = f"{cell_ref(2, row)}:{cell_ref(4, row + 2)}"
+        z_ref = f"{cell_ref(6, row)}:{cell_ref(8, row + 2)}"
+        steps.append((row, y_ref, f"=({absolute(y_prev)}+MINVERSE({absolute(z_prev)}))/2",
+                      z_ref, f"=({absolute(z_prev)}+MINVERSE({absolute(y_prev)}))/2"))
+        y_prev, z_prev = y_ref, z_ref
+    return tuple(steps)
+
+
 def _square_root(sh: Sheet, study, top: int) -> int:
     """The Denman–Beavers steps Y ← (Y + Z⁻¹)/2, Z ← (Z + Y⁻¹)/2 from Y₀ = A, Z₀ = I."""
     ctx = sh.ctx
@@ -158,34 +181,31 @@ def _square_root(sh: Sheet, study, top: int) -> int:
             sh.formula(cell_ref(2 + j, row + i), f"=INDEX(cal_A,{i + 1},{j + 1})", start[i, j],
                        quantity="matrix", role="computed", kind="matrix")
             sh.value(cell_ref(6 + j, row + i), 1.0 if i == j else 0.0, styles.GIVEN, "matrix")
-    y_prev = f"{cell_ref(2, row)}:{cell_ref(4, row + 2)}"
-    z_prev = f"{cell_ref(6, row)}:{cell_ref(8, row + 2)}"
-    for step, (y, z) in enumerate(study.sqrt_pairs[1:], start=1):
-        row += 3
-        sh.label(f"A{row}", "cal.sqrt_step", k=step)
-        y_ref = f"{cell_ref(2, row)}:{cell_ref(4, row + 2)}"
-        z_ref = f"{cell_ref(6, row)}:{cell_ref(8, row + 2)}"
+    steps = _sqrt_steps(row)
+    for step, ((y, z), (label_row, y_ref, y_formula, z_ref, z_formula)) in enumerate(
+            zip(study.sqrt_pairs[1:], steps, strict=True), start=1):
+        sh.label(f"A{label_row}", "cal.sqrt_step", k=step)
         final = step == SQRT_ITERATIONS
-        sh.array(y_ref, f"=({absolute(y_prev)}+MINVERSE({absolute(z_prev)}))/2", y,
-                 quantity="matrix", name="cal_Winv" if final else "", role="computed",
-                 kind="matrix")
-        sh.array(z_ref, f"=({absolute(z_prev)}+MINVERSE({absolute(y_prev)}))/2", z,
-                 quantity="matrix", role="computed", kind="matrix")
-        y_prev, z_prev = y_ref, z_ref
-    ctx.define("cal_Winv", sh.ws, y_prev)
+        sh.array(y_ref, y_formula, y, quantity="matrix", name="cal_Winv" if final else "",
+                 role="computed", kind="matrix")
+        sh.array(z_ref, z_formula, z, quantity="matrix", role="computed", kind="matrix")
+    row = steps[-1][0]
+    ctx.define("cal_Winv", sh.ws, steps[-1][1])
     sh.text(f"J{row}", ctx.t("cal.winv"), styles.EQUATION)
     return row + 4
 
 
 @cache
 def _corrected_formulas(row: int) -> tuple[tuple[str, str], ...]:
-    """(cell, formula) of c = W⁻¹(b − V) in columns K…M of sample row ``row``."""
+    """(cell, formula) of c = W⁻¹(b − V) in columns K…M of sample row ``row``, then of
+    |c| and |c|² − B² in N and O."""
     w = [[f"INDEX(cal_Winv,{i + 1},{j + 1})" for j in range(3)] for i in range(3)]
     v = [f"INDEX(cal_V,{i + 1})" for i in range(3)]
     b = (f"$B{row}", f"$C{row}", f"$D{row}")
-    return tuple((cell_ref(11 + i, row),
-                  "=" + "+".join(f"{w[i][j]}*({b[j]}-{v[j]})" for j in range(3)))
-                 for i in range(3))
+    return (*((cell_ref(11 + i, row),
+               "=" + "+".join(f"{w[i][j]}*({b[j]}-{v[j]})" for j in range(3)))
+              for i in range(3)),
+            (f"N{row}", f"=SQRT(SUMSQ(K{row}:M{row}))"), (f"O{row}", f"=N{row}^2-cal_B^2"))
 
 
 def _corrected(sh: Sheet, study, last: int) -> None:
@@ -194,14 +214,18 @@ def _corrected(sh: Sheet, study, last: int) -> None:
     corrected = cal.correct(study.run.samples)
     magnitude = (corrected**2).sum(axis=1) ** 0.5
     components, sizes = corrected.tolist(), magnitude.tolist()
+    b2 = cal.field_strength**2
     for n, row in enumerate(range(_TOP, last + 1)):
-        for i, (ref, formula) in enumerate(_corrected_formulas(row)):
+        formulas = _corrected_formulas(row)
+        (size_ref, size_formula), (res_ref, res_formula) = formulas[3:]
+        for i, (ref, formula) in enumerate(formulas[:3]):
             sh.formula(ref, formula, components[n][i], quantity="field",
                        name=f"cal_c{'xyz'[i]}", index=n, role="computed", kind="field")
-        sh.formula(f"N{row}", f"=SQRT(SUMSQ(K{row}:M{row}))", sizes[n], quantity="field",
-                   name="cal_mag", index=n, kind="field")
-        sh.formula(f"O{row}", f"=N{row}^2-cal_B^2", magnitude[n] ** 2 - cal.field_strength**2,
-                   quantity="field", name="cal_res", index=n, role="computed", kind="field")
+        sh.formula(size_ref, size_formula, sizes[n], quantity="field", name="cal_mag", index=n,
+                   kind="field")
+        # Python's float ** 2 is numpy's scalar power: pow(), not the array's x·x
+        sh.formula(res_ref, res_formula, sizes[n] ** 2 - b2, quantity="field", name="cal_res",
+                   index=n, role="computed", kind="field")
     for col, name in ((11, "cal_cx"), (12, "cal_cy"), (13, "cal_cz"), (14, "cal_mag"),
                       (15, "cal_res")):
         sh.ctx.define(name, sh.ws, f"{cell_ref(col, _TOP)}:{cell_ref(col, last)}")
