@@ -203,8 +203,9 @@ def _series(ctx: BuildContext, ws, col: int, first: int, last: int, title: str, 
     return series
 
 
-def _trendline(ctx: BuildContext, n: int, order: int) -> Trendline:
-    """The polynomial trendline of swing ``n``, without an equation label.
+def _trendline(name: str, order: int) -> Trendline:
+    """The polynomial trendline of a swing, named ``name`` (`_trendline_name`), without an
+    equation label.
 
     LibreOffice ignores the label's layout and number format: it puts the label at the
     top-left corner of the curve's bounding box, over the curve's peak, with six
@@ -214,33 +215,36 @@ def _trendline(ctx: BuildContext, n: int, order: int) -> Trendline:
     not point at them: the coefficients are the student's to find.  Without a label no
     ``trendlineLbl`` is written (MS-OI29500 §2.1.1606(d) forbids one that shows nothing).
     """
-    if ctx.exercise:
-        name = ctx.t("chart.trendline", order=order)
-    else:
-        where = ctx.names[f"coef_{n}"].split("!")[-1].replace("$", "")
-        name = ctx.t("chart.trendline_coefficients", order=order, name=f"coef_{n}", cells=where)
     return Trendline(name=name, trendlineType="poly", order=order, dispEq=False, dispRSqr=False,
                      spPr=GraphicalProperties(ln=LineProperties(solidFill=_COLOURS[1], w=19050)))
+
+
+def _trendline_name(ctx: BuildContext, n: int, order: int) -> str:
+    """The legend entry of swing ``n``'s trendline (`_trendline`)."""
+    if ctx.exercise:
+        return ctx.t("chart.trendline", order=order)
+    where = ctx.names[f"coef_{n}"].split("!")[-1].replace("$", "")
+    return ctx.t("chart.trendline_coefficients", order=order, name=f"coef_{n}", cells=where)
 
 
 def add_swing_charts(ctx: BuildContext, sh: Sheet, n: int, lay, comp, row: int) -> int:
     """δ with its trendline and the residual δk, side by side from ``row``; returns the last row."""
     ws = sh.ws
     bounds = _deviation_axis(comp.table.delta)
-    trendline = _trendline(ctx, n, comp.order_used)
+    trendline_name, order = _trendline_name(ctx, n, comp.order_used), comp.order_used
 
     def deviation(low: float, high: float) -> ScatterChart:
         chart = _chart(ctx.t("chart.delta", n=n), ctx.t("chart.psi"), ctx.t("chart.delta_axis"),
                        18.5, CHART_HEIGHT)
         series = _series(ctx, ws, lay.col["delta"], lay.first, lay.last,
                          ctx.t("chart.delta_series"), _COLOURS[0], line=False)
-        series.trendline = trendline
+        series.trendline = _trendline(trendline_name, order)
         chart.series.append(series)
         chart.y_axis.scaling.min, chart.y_axis.scaling.max = low, high
         return chart
 
     ws.add_chart(_made_once(ctx, ("deviation", ctx.lang, ws.title, n, lay.col["delta"], lay.first,
-                                  lay.last, trendline.name, trendline.order), deviation, bounds),
+                                  lay.last, trendline_name, order), deviation, bounds),
                  f"A{row}")
 
     # in an exercise the bounds would tell the size of the answers
