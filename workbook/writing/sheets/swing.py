@@ -186,15 +186,17 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     # As Python floats (the same numbers, read faster); the formulas are the same in every build.
     values = {column.stem: np.asarray(table.column(column.stem)).tolist() for column in TABLE}
     noise_deg = np.asarray(result.swing.noise_deg).tolist() if noise else None
-    for i in range(lay.n_rows):
+    columns = [(values[column.stem], f"{column.stem}_{n}", column.quantity, column.equation,
+                column.role, column.number_kind) for column in TABLE[1:]]
+    for i, psi_value in enumerate(values["psi"]):
         psi, noise_cell, formulas = _row_formulas(FIRST_ROW + i, noise)
-        sh.value(psi, float(values["psi"][i]), styles.GIVEN, TABLE[0].number_kind)
+        sh.value(psi, psi_value, styles.GIVEN, TABLE[0].number_kind)
         if noise:
-            sh.value(noise_cell, float(noise_deg[i]), styles.GIVEN, "deg")
-        for column, (ref, formula) in zip(TABLE[1:], formulas, strict=True):
-            sh.formula(ref, formula, values[column.stem][i], quantity=column.quantity,
-                       equation=column.equation, name=f"{column.stem}_{n}", index=i,
-                       role=column.role, kind=column.number_kind)
+            sh.value(noise_cell, noise_deg[i], styles.GIVEN, "deg")
+        for (column, name, quantity, equation, role, kind), (ref, formula) in zip(
+                columns, formulas, strict=True):
+            sh.formula(ref, formula, column[i], quantity=quantity, equation=equation, name=name,
+                       index=i, role=role, kind=kind)
     for name in COLUMNS:
         ctx.define(f"{name}_{n}", ws, lay.column_ref(name))
 
