@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from ._checks import finite_scalar
+from ._checks import finite_array, finite_scalar
 from .errors import (
     AccelerationExceedsGravityError,
     InputError,
@@ -44,6 +44,9 @@ __all__ = [
     "pitch_matrix",
     "roll_matrix",
     "heading_matrix",
+    "pitch_matrices",
+    "roll_matrices",
+    "heading_matrices",
     "earth2body_matrix",
     "body2earth_matrix",
     "body2earth_matrix_as_printed",
@@ -189,9 +192,12 @@ def pitch_matrix(theta_deg: float) -> np.ndarray:
 
     [[cosϑ, 0, −sinϑ], [0, 1, 0], [sinϑ, 0, cosϑ]]; b₁ = A^ϑ·b₀.
     """
-    theta_rad = math.radians(finite_scalar("theta_deg", theta_deg))
+    return np.array(_pitch(math.radians(finite_scalar("theta_deg", theta_deg)))).reshape(3, 3)
+
+
+def _pitch(theta_rad: float) -> tuple[float, ...]:
     c, s = math.cos(theta_rad), math.sin(theta_rad)
-    return np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])
+    return (c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
 
 
 def roll_matrix(gamma_deg: float) -> np.ndarray:
@@ -199,9 +205,12 @@ def roll_matrix(gamma_deg: float) -> np.ndarray:
 
     [[1, 0, 0], [0, cosγ, sinγ], [0, −sinγ, cosγ]]; b₂ = A^γ·b₁.
     """
-    gamma_rad = math.radians(finite_scalar("gamma_deg", gamma_deg))
+    return np.array(_roll(math.radians(finite_scalar("gamma_deg", gamma_deg)))).reshape(3, 3)
+
+
+def _roll(gamma_rad: float) -> tuple[float, ...]:
     c, s = math.cos(gamma_rad), math.sin(gamma_rad)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])
+    return (1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
 
 
 def heading_matrix(psi_deg: float) -> np.ndarray:
@@ -212,9 +221,34 @@ def heading_matrix(psi_deg: float) -> np.ndarray:
     The thesis handles heading in the horizontal plane by eq. 4.5 instead; this matrix
     completes the y-x sequence of eq. 4.18 to the usual z-y-x one, b = A·R_ψ·I.
     """
-    psi_rad = math.radians(finite_scalar("psi_deg", psi_deg))
+    return np.array(_heading(math.radians(finite_scalar("psi_deg", psi_deg)))).reshape(3, 3)
+
+
+def _heading(psi_rad: float) -> tuple[float, ...]:
     c, s = math.cos(psi_rad), math.sin(psi_rad)
-    return np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+    return (c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
+
+
+def _stacked(entries, name: str, angles_deg) -> np.ndarray:
+    """The matrices ``entries`` of each angle (degrees), stacked: shape (N, 3, 3)."""
+    angles = finite_array(name, angles_deg).ravel().tolist()
+    return np.array([v for angle in angles for v in entries(math.radians(angle))],
+                    dtype=float).reshape(len(angles), 3, 3)
+
+
+def pitch_matrices(theta_deg) -> np.ndarray:
+    """`pitch_matrix` of each pitch of ``theta_deg``, stacked: shape (N, 3, 3)."""
+    return _stacked(_pitch, "theta_deg", theta_deg)
+
+
+def roll_matrices(gamma_deg) -> np.ndarray:
+    """`roll_matrix` of each roll of ``gamma_deg``, stacked: shape (N, 3, 3)."""
+    return _stacked(_roll, "gamma_deg", gamma_deg)
+
+
+def heading_matrices(psi_deg) -> np.ndarray:
+    """`heading_matrix` of each heading of ``psi_deg``, stacked: shape (N, 3, 3)."""
+    return _stacked(_heading, "psi_deg", psi_deg)
 
 
 def earth2body_matrix(theta_deg: float, gamma_deg: float) -> np.ndarray:

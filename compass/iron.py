@@ -48,7 +48,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._checks import finite_array, finite_scalar
-from .attitude import accelerations, heading_matrix, pitch_matrix, roll_matrix
+from .attitude import accelerations, heading_matrices, pitch_matrices, roll_matrices
 from .correction import wrap_180
 from .deviation import DeviationCoefficients
 from .errors import InputError, ZeroHorizontalFieldError
@@ -250,10 +250,8 @@ def _body_fields(heading, pitch, roll, total: float, inclination_deg: float) -> 
     them a stack multiplied matrix by matrix in one call, so the numbers are those of
     the one-attitude function to the bit.
     """
-    rolls = np.array([roll_matrix(gamma) for gamma in roll.tolist()])
-    pitches = np.array([pitch_matrix(theta) for theta in pitch.tolist()])
-    headings = np.array([heading_matrix(psi) for psi in heading.tolist()])
-    return rolls @ pitches @ headings @ earth_field_vector(total, inclination_deg)[:, None]
+    return (roll_matrices(roll) @ pitch_matrices(pitch) @ heading_matrices(heading)
+            @ earth_field_vector(total, inclination_deg)[:, None])
 
 
 def symmetric_soft_iron(xx: float, yy: float, zz: float, xy: float, xz: float,

@@ -180,8 +180,7 @@ def turn_table(bank_deg: float, headings_deg, inclination_deg: float, total: flo
     _, body_from_level, _, pitch, roll = _in_the_turn(bank, gravity)
     levelling = attitude.body2earth_matrix(pitch, roll)  # heading.levelled_field's C
     field = earth_field_vector(total, incl)
-    rotations = np.array([attitude.heading_matrix(psi) for psi in headings.tolist()])
-    b_body = body_from_level @ rotations.reshape(-1, 3, 3) @ field
+    b_body = body_from_level @ attitude.heading_matrices(headings) @ field
     levelled = (levelling @ b_body[:, :, None])[:, :, 0]
     readings = np.array([heading.heading_from_levelled_deg(h) for h in levelled])
     return readings, wrap_180(readings - headings)

@@ -15,11 +15,14 @@ from compass.attitude import (
     body2earth_matrix,
     body2earth_matrix_as_printed,
     earth2body_matrix,
+    heading_matrices,
     heading_matrix,
     pitch_deg,
+    pitch_matrices,
     pitch_matrix,
     roll_deg,
     roll_level_deg,
+    roll_matrices,
     roll_matrix,
 )
 from compass.errors import (
@@ -210,3 +213,16 @@ def test_roll_at_pitch_90_raises_singularity(a_x):
 def test_non_positive_gravity_is_refused(g):
     with pytest.raises(InputError):
         pitch_deg(0.0, g=g)
+
+
+@pytest.mark.parametrize(("stacked", "single"), [(pitch_matrices, pitch_matrix),
+                                                 (roll_matrices, roll_matrix),
+                                                 (heading_matrices, heading_matrix)])
+def test_stacked_rotations_are_the_single_ones_to_the_bit(stacked, single):
+    angles = np.random.default_rng(3).uniform(-360.0, 360.0, 50)
+    stack = stacked(angles)
+    assert stack.shape == (50, 3, 3) and stacked([]).shape == (0, 3, 3)
+    for angle, matrix in zip(angles, stack, strict=True):
+        assert matrix.tolist() == single(angle).tolist()
+    with pytest.raises(NonFiniteInputError):
+        stacked([0.0, math.nan])
