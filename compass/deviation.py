@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from functools import lru_cache
 
 import numpy as np
 
@@ -131,6 +132,11 @@ def swing_headings_deg(n_headings: int) -> np.ndarray:
         raise InputError(
             f"number of headings must divide 360 (e.g. 4, 8, 12, 24), got {n_headings}"
         )
+    return _headings(n_headings).copy()
+
+
+@lru_cache(maxsize=32)
+def _headings(n_headings: int) -> np.ndarray:
     return np.linspace(0.0, 360.0, n_headings + 1)
 
 
