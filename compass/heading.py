@@ -107,7 +107,7 @@ def heading_from_levelled_deg(h) -> float:
     """
     vec = _body_vector(h)
     horizontal = math.hypot(vec[0], vec[1])
-    total = float(np.linalg.norm(vec))
+    total = math.sqrt(vec.dot(vec))  # what np.linalg.norm computes, without its dispatch
     if total == 0.0 or horizontal <= HORIZONTAL_FIELD_REL_TOL * total:
         raise ZeroHorizontalFieldError(
             f"horizontal field {horizontal!r} is (nearly) zero against the total {total!r}: "
