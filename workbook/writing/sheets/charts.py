@@ -10,7 +10,6 @@ instead of an equation label (see `_trendline`).  The ψ axis is at the bottom
 from __future__ import annotations
 
 import math
-from array import array
 from collections.abc import Callable
 from functools import cache
 
@@ -151,28 +150,12 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
     points = _values(ctx, ws, col, first, last)
     if points is not None:
         if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, points)):
-            points = _pending(points)
+            points = PendingPoints(points)
         else:
             points = number_points(points)
     if _TRACES:
         _TRACES[-1].append(((ws.title, col, first, last), points))
     return points
-
-
-_PENDING: dict[bytes, PendingPoints] = {}
-"""`PendingPoints` by the bytes of their values: the ψ of a swing is the x of three charts
-of every student's workbook, and its points' text is made once (nothing alters one)."""
-_PENDING_KEPT = 1024
-
-
-def _pending(values: list[float]) -> PendingPoints:
-    key = array("d", values).tobytes()  # unlike the floats, tells −0.0 from 0.0, as the text does
-    pending = _PENDING.get(key)
-    if pending is None:
-        if len(_PENDING) >= _PENDING_KEPT:
-            _PENDING.clear()
-        pending = _PENDING[key] = PendingPoints(values)
-    return pending
 
 
 _UNCACHED = object()  # a cell with no cached value: its own value is read
