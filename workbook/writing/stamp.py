@@ -66,19 +66,28 @@ def _text_element(text: str) -> bytes:
     return b"<t" + preserve + b">" + _escape(text) + b"</t>"
 
 
-def _splice(element: bytes, data_type: str, value: object) -> bytes | None:
-    """``element`` (one ``<c>`` as openpyxl wrote it) holding ``value`` instead."""
+def _value_span(element: bytes, data_type: str) -> tuple[int, int] | None:
+    """Where ``element`` (one ``<c>`` as openpyxl wrote it) holds its plain value's text."""
     if data_type == "n":
         found = _NUMBER.search(element)
-        if found is None:
-            return None
-        return element[:found.start(1)] + safe_string(value).encode() + element[found.end(1):]
+        return None if found is None else found.span(1)
     if data_type == "s":
         found = _TEXT.search(element)
-        if found is None:
-            return None
-        return element[:found.start()] + _text_element(str(value)) + element[found.end():]
+        return None if found is None else found.span()
     return None
+
+
+def _value_text(data_type: str, value: object) -> bytes:
+    """What `_value_span` of an element holding ``value`` holds."""
+    return safe_string(value).encode() if data_type == "n" else _text_element(str(value))
+
+
+def _splice(element: bytes, data_type: str, value: object) -> bytes | None:
+    """``element`` (one ``<c>`` as openpyxl wrote it) holding ``value`` instead."""
+    span = _value_span(element, data_type)
+    if span is None:
+        return None
+    return element[:span[0]] + _value_text(data_type, value) + element[span[1]:]
 
 
 class _Cell(NamedTuple):
@@ -90,12 +99,17 @@ class _Cell(NamedTuple):
     address: str
     raw: bytes
     """Its ``<c>`` element as openpyxl wrote it."""
-    span: tuple[int, int]
-    """The byte span of its element in the finished part."""
-    formula: tuple[str, bytes] | None
-    """For a formula cell with a cached value: (the value's type attribute, its finished
-    element up to the value's text): another value of that type is written by appending
-    its text and ``</v></c>`` (`workbook.writing.cached`)."""
+    first: int
+    """The position of its element's first piece in `_Sheet.pieces`."""
+    size: int
+    """How many pieces its element is cut into."""
+    slot: int | None
+    """The piece that holds its value's text (a number's ``<v>`` text, a text's ``<t>``
+    element) or, for a formula cell, its cached value's ``<v>`` text; None when the
+    element is one piece."""
+    cached_type: str | None
+    """For a formula cell whose slot holds its cached value, that value's type attribute
+    (`workbook.writing.cached.cached_form`): a value of that type only changes the slot."""
 
 
 @dataclass
@@ -105,8 +119,9 @@ class _Sheet:
 
     title: str
     part: str
-    finished: bytes
-    """The part as the archive holds it (`finished_part`, the cached values in it)."""
+    pieces: list[bytes]
+    """The part as the archive holds it (`finished_part`, the cached values in it), cut
+    at its cells' elements and slots (`_Cell`): its bytes are the pieces joined."""
     keys: list[tuple[int, int]]
     cells: list[_Cell]
     looks: list[tuple]
@@ -146,6 +161,40 @@ def _finished_cell(element: bytes, cached: object) -> bytes | None:
         return element
     finished = cached_cell(element.decode("utf-8"), cached)
     return None if finished is None else finished.encode("utf-8")
+
+
+def _slot(element: bytes, done: bytes, at: int, value: object, data_type: str,
+          cached: object) -> tuple[tuple[int, int] | None, str | None]:
+    """The span, in a finished part where the cell's finished element ``done`` starts at
+    ``at``, of the text another value of the cell changes alone, and the type attribute
+    of the cached value there (None for a plain value); (None, None) when there is none."""
+    if cached is not None:
+        form = cached_form(cached)
+        if form is None or done == element or not done.endswith(_VALUE_END):
+            return None, None
+        return (at + done.rindex(b"<v>") + 3, at + len(done) - len(_VALUE_END)), form[0]
+    span = None if value is None else _value_span(done, data_type)
+    return (None if span is None else (at + span[0], at + span[1])), None
+
+
+def _cut(xml: bytes, elements: list[tuple[int, int]], slots: list[tuple[int, int] | None]):
+    """``xml`` cut into pieces: between the ``elements``, each element alone, or in three
+    around its slot; with (first piece, number of pieces, slot piece) of each element."""
+    pieces: list[bytes] = []
+    cut: list[tuple[int, int, int | None]] = [(0, 0, None)] * len(elements)
+    at = 0
+    for i in sorted(range(len(elements)), key=elements.__getitem__):
+        (start, end), slot = elements[i], slots[i]
+        pieces.append(xml[at:start])
+        first = len(pieces)
+        if slot is None:
+            pieces.append(xml[start:end])
+        else:
+            pieces += [xml[start:slot[0]], xml[slot[0]:slot[1]], xml[slot[1]:end]]
+        cut[i] = (first, len(pieces) - first, None if slot is None else first + 1)
+        at = end
+    pieces.append(xml[at:])
+    return pieces, cut
 
 
 def _document_parts(recording: RecordingWorkbook) -> dict[str, bytes]:
@@ -212,8 +261,9 @@ class ExerciseStamp:
         if set(addresses) != in_raw.keys() or in_raw.keys() != in_finished.keys():
             self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
             return None
-        cells = []
-        for address, cell in zip(addresses, ws.cells.values(), strict=True):
+        records = list(ws.cells.values())
+        slots = []  # each cell's slot, as a span in the finished part, and its cached type
+        for address, cell in zip(addresses, records, strict=True):
             start, end = in_raw[address]
             element = raw[start:end]
             span = in_finished[address]
@@ -226,12 +276,14 @@ class ExerciseStamp:
             if _finished_cell(element, own_cached) != done:
                 self._refuse(f"{ws.title}!{address} is not reproduced with its cached value")
                 return None
-            form = cached_form(own_cached) if own_cached is not None else None
-            formula = (form[0], done[:done.rindex(b"<v>") + 3]) \
-                if form is not None and done != element and done.endswith(_VALUE_END) else None
-            cells.append(_Cell(value, own_cached, address, element, span, formula))
-        records = list(ws.cells.values())
-        return _Sheet(ws.title, part, finished, list(ws.cells), cells, list(map(_LOOK, records)),
+            slots.append(_slot(element, done, span[0], value, data_type, own_cached))
+        pieces, cut = _cut(finished, [in_finished[address] for address in addresses],
+                           [slot for slot, _ in slots])
+        cells = [_Cell(cell.value, cached.get(address), address, raw[slice(*in_raw[address])],
+                       first, size, slot, cached_type)
+                 for address, cell, (first, size, slot), (_, cached_type)
+                 in zip(addresses, records, cut, slots, strict=True)]
+        return _Sheet(ws.title, part, pieces, list(ws.cells), cells, list(map(_LOOK, records)),
                       {i: records[i].signature() for i in _with_extras(records)},
                       list(map(_VALUE, records)),
                       {cell.address: cell.cached for cell in cells if cell.cached is not None},
@@ -267,9 +319,10 @@ class ExerciseStamp:
                        if a is not b and (a != b or type(a) is not type(b)
                                           or type(a) is not str and not same_value(a, b))}
             index, cells = sheet.index, sheet.cells
-            edits = []
+            pieces = sheet.pieces.copy()
+            edited = False
             # A formula cell whose cached value alone changed, to one of the same type, gets
-            # its new text after its finished element's start; any other change is spliced.
+            # its new text in its slot; any other change rewrites the cell's element.
             for address, now in values.items():
                 before = before_cached.get(address)
                 if now is before or now == before and same_value(now, before):
@@ -277,17 +330,18 @@ class ExerciseStamp:
                 i = index.get(address)
                 if i is None or i in changed:
                     continue
-                formula = cells[i].formula
-                form = None if formula is None or now is None else cached_form(now)
-                if form is not None and form[0] == formula[0]:
-                    edits.append((cells[i].span, formula[1] + form[1].encode() + _VALUE_END))
+                cell = cells[i]
+                form = None if cell.cached_type is None or now is None else cached_form(now)
+                if form is not None and form[0] == cell.cached_type:
+                    pieces[cell.slot] = form[1].encode()
+                    edited = True
                 else:
                     changed.add(i)
             for address in before_cached.keys() - values.keys():
                 if address in index:
                     changed.add(index[address])
             for i in changed:
-                before, before_cached_value, address, raw, span, _ = cells[i]
+                before, before_cached_value, address, raw, first, size, slot, _ = cells[i]
                 now_cached = values.get(address)
                 value = now_values[i]
                 same = value is before or same_value(value, before)
@@ -296,13 +350,18 @@ class ExerciseStamp:
                     continue
                 if (value is None) != (before is None):
                     return None  # the signature's data type, which an empty cell has not
-                element = raw if same else _splice(raw, records[i].data_type, value)
+                edited = True
+                data_type = records[i].data_type
+                if slot is not None and before_cached_value is None and now_cached is None:
+                    pieces[slot] = _value_text(data_type, value)  # a plain value's slot
+                    continue
+                element = raw if same else _splice(raw, data_type, value)
                 element = None if element is None else _finished_cell(element, now_cached)
                 if element is None:
                     return None
-                edits.append((span, element))
-            if edits:
-                parts[sheet.part] = _apply(sheet.finished, edits)
+                pieces[first:first + size] = [element] + [b""] * (size - 1)
+            if edited:
+                parts[sheet.part] = b"".join(pieces)
         documents = _document_parts(recording)
         if documents.keys() != self._documents:
             return None
@@ -317,12 +376,3 @@ class ExerciseStamp:
                 else:
                     archive.add_deflated(name, self._deflated[name])
         return out.getvalue()
-
-
-def _apply(xml: bytes, edits: list[tuple[tuple[int, int], bytes]]) -> bytes:
-    pieces, at = [], 0
-    for (start, end), element in sorted(edits):
-        pieces += [xml[at:start], element]
-        at = end
-    pieces.append(xml[at:])
-    return b"".join(pieces)
