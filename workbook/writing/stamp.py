@@ -27,7 +27,8 @@ import io
 import re
 import zipfile
 from dataclasses import dataclass
-from operator import attrgetter
+from itertools import compress, count
+from operator import attrgetter, is_not
 from typing import NamedTuple
 
 from openpyxl.compat import safe_string
@@ -126,6 +127,8 @@ class _Sheet:
     cells: list[_Cell]
     looks: list[tuple]
     """`_LOOK` of each cell: its signature but for other attributes set on it."""
+    sizes: list[int]
+    """`_sizes` of the cells."""
     extras: dict[int, tuple]
     """Position → `CellRecord.signature` of each cell with another attribute set (an
     alignment)."""
@@ -142,9 +145,15 @@ _PLAIN_SIZE = len(CellRecord._KNOWN)  # noqa: SLF001
 """The attributes of a record with nothing else set."""
 
 
-def _with_extras(records: list) -> list[int]:
-    """The positions of the records with another attribute set than `CellRecord._KNOWN`."""
-    return [i for i, size in enumerate(map(len, map(vars, records))) if size != _PLAIN_SIZE]
+def _sizes(records: list) -> list[int]:
+    """How many attributes each record has (`_PLAIN_SIZE` unless another one is set)."""
+    return list(map(len, map(vars, records)))
+
+
+def _written_alike(a: object, b: object) -> bool:
+    """Whether two cell values are equal and written alike (1 and 1.0, 0.0 and -0.0 are
+    not; `same_value`)."""
+    return a == b and type(a) is type(b) and (type(a) is str or same_value(a, b))
 
 
 def _address(key: tuple[int, int]) -> str:
@@ -262,6 +271,7 @@ class ExerciseStamp:
             self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
             return None
         records = list(ws.cells.values())
+        sizes = _sizes(records)
         slots = []  # each cell's slot, as a span in the finished part, and its cached type
         for address, cell in zip(addresses, records, strict=True):
             start, end = in_raw[address]
@@ -284,7 +294,8 @@ class ExerciseStamp:
                  for address, cell, (first, size, slot), (_, cached_type)
                  in zip(addresses, records, cut, slots, strict=True)]
         return _Sheet(ws.title, part, pieces, list(ws.cells), cells, list(map(_LOOK, records)),
-                      {i: records[i].signature() for i in _with_extras(records)},
+                      sizes, {i: records[i].signature() for i, size in enumerate(sizes)
+                              if size != _PLAIN_SIZE},
                       list(map(_VALUE, records)),
                       {cell.address: cell.cached for cell in cells if cell.cached is not None},
                       {cell.address: i for i, cell in enumerate(cells)})
@@ -306,29 +317,26 @@ class ExerciseStamp:
             # cells with another attribute set, compared exactly.
             if list(map(_LOOK, records)) != sheet.looks:
                 return None
-            extras = _with_extras(records)
-            if extras != list(sheet.extras) \
-                    or any(records[i].signature() != sheet.extras[i] for i in extras):
+            if _sizes(records) != sheet.sizes \
+                    or any(records[i].signature() != look for i, look in sheet.extras.items()):
                 return None
             values = (cached or {}).get(ws.title) or {}
             before_cached = sheet.cached
             now_values = list(map(_VALUE, records))
             # The cells whose value may differ: not the same object and not equal, or equal
             # but perhaps not written alike (1 and 1.0, 0.0 and -0.0; `same_value`).
-            changed = {i for i, (a, b) in enumerate(zip(now_values, sheet.values, strict=True))
-                       if a is not b and (a != b or type(a) is not type(b)
-                                          or type(a) is not str and not same_value(a, b))}
+            before_values = sheet.values
+            changed = {i for i in compress(count(), map(is_not, now_values, before_values))
+                       if not _written_alike(now_values[i], before_values[i])}
             index, cells = sheet.index, sheet.cells
             pieces = sheet.pieces.copy()
             edited = False
             # A formula cell whose cached value alone changed, to one of the same type, gets
             # its new text in its slot; any other change rewrites the cell's element.
-            for address, now in values.items():
-                before = before_cached.get(address)
-                if now is before or now == before and same_value(now, before):
-                    continue
-                i = index.get(address)
-                if i is None or i in changed:
+            for now, before, i in zip(values.values(), map(before_cached.get, values),
+                                      map(index.get, values), strict=True):
+                if now is before or i is None or i in changed \
+                        or now == before and same_value(now, before):
                     continue
                 cell = cells[i]
                 form = None if cell.cached_type is None or now is None else cached_form(now)
