@@ -136,17 +136,16 @@ class CellRecord:
     """One cell as the builders wrote it: value, data type, style, number format, and any
     other attribute set on it (an alignment)."""
 
-    _KNOWN = frozenset(("_value", "data_type", "style", "number_format", "quotePrefix"))
+    _KNOWN = frozenset(("_value", "_look"))
 
     # A record refers to no workbook or sheet: a recording holds no reference cycle, so it
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
+    # Its data type, style, number format and quote prefix are one tuple, its look: two
+    # recordings' cells are compared look by look (`workbook.writing.stamp`).
     def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
                  number_format: str = "General", quote_prefix: bool = False) -> None:
         self._value = value
-        self.data_type = data_type
-        self.style = style
-        self.number_format = number_format
-        self.quotePrefix = quote_prefix
+        self._look = (data_type, style, number_format, quote_prefix)
 
     @property
     def value(self) -> object:
@@ -155,17 +154,52 @@ class CellRecord:
     @value.setter
     def value(self, value: object) -> None:
         self._value = value
-        self.data_type = data_type_of(value)
+        self._look = (data_type_of(value), *self._look[1:])
+
+    @property
+    def data_type(self) -> str:
+        return self._look[0]
+
+    @data_type.setter
+    def data_type(self, data_type: str) -> None:
+        self._look = (data_type, *self._look[1:])
+
+    @property
+    def style(self) -> str:
+        return self._look[1]
+
+    @style.setter
+    def style(self, style: str) -> None:
+        data_type, _, number_format, quote = self._look
+        self._look = (data_type, style, number_format, quote)
+
+    @property
+    def number_format(self) -> str:
+        return self._look[2]
+
+    @number_format.setter
+    def number_format(self, number_format: str) -> None:
+        data_type, style, _, quote = self._look
+        self._look = (data_type, style, number_format, quote)
+
+    @property
+    def quotePrefix(self) -> bool:
+        return self._look[3]
+
+    @quotePrefix.setter
+    def quotePrefix(self, quote: bool) -> None:
+        self._look = (*self._look[:3], quote)
 
     @property
     def _style(self) -> tuple:
-        return (self.style, self.number_format, self.quotePrefix, self._extra())
+        return (*self._look[1:], self._extra())
 
     @_style.setter
     def _style(self, style: tuple) -> None:
-        self.style, self.number_format, self.quotePrefix, extra = style
-        for name, value in extra:
-            setattr(self, name, value)
+        name, number_format, quote, extra = style
+        self._look = (self._look[0], name, number_format, quote)
+        for attribute, value in extra:
+            setattr(self, attribute, value)
 
     def _extra(self) -> tuple:
         return tuple(sorted((k, v) for k, v in vars(self).items() if k not in self._KNOWN))
@@ -180,11 +214,11 @@ class CellRecord:
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
         attributes = self.__dict__
-        kind = attributes["data_type"] if attributes["_value"] is not None else ""
+        data_type, style, number_format, quote = attributes["_look"]
+        kind = data_type if attributes["_value"] is not None else ""
         extra = () if len(attributes) == len(self._KNOWN) else \
             tuple((k, fingerprint(v)) for k, v in self._extra())
-        return (kind, attributes["style"], attributes["number_format"],
-                attributes["quotePrefix"], extra)
+        return (kind, style, number_format, quote, extra)
 
 
 _REPLAYS: dict[tuple, tuple] = {}

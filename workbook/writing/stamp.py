@@ -139,7 +139,7 @@ class _Sheet:
     """Address → the cell's position in `cells`."""
 
 
-_LOOK = attrgetter("data_type", "style", "number_format", "quotePrefix")
+_LOOK = attrgetter("_look")
 _VALUE = attrgetter("_value")
 _PLAIN_SIZE = len(CellRecord._KNOWN)  # noqa: SLF001
 """The attributes of a record with nothing else set."""
