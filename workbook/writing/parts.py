@@ -36,13 +36,14 @@ def hoist_namespaces(xml: str) -> str:
 
     Left as it is when one prefix stands for two namespaces (hoisting would change it).
     """
+    pieces = _PREFIX_DECLARATION.split(xml)  # text, prefix, URI, text, prefix, URI, …, text
     declared: dict[str, str] = {}
-    for prefix, uri in _PREFIX_DECLARATION.findall(xml):
+    for prefix, uri in zip(pieces[1::3], pieces[2::3], strict=True):
         if declared.setdefault(prefix, uri) != uri:
             return xml
     if not declared:
         return xml
-    body = _PREFIX_DECLARATION.sub("", xml)
+    body = "".join(pieces[::3])
     root = _ROOT_NAME.search(body)
     if root is None:
         return xml
@@ -53,9 +54,11 @@ def hoist_namespaces(xml: str) -> str:
 def fix_chart_part(xml: str) -> str:
     """The chart part ``xml`` with each trendline's name as the schema's element and its
     namespaces declared on the root."""
-    named = _NAMED_TRENDLINE.sub(
-        lambda m: f"<{m.group(1)}trendline><{m.group(1)}name>{m.group(2)}</{m.group(1)}name>", xml)
-    return hoist_namespaces(named)
+    if 'trendline name="' in xml:  # the search below tries every "<": slow, so only then
+        xml = _NAMED_TRENDLINE.sub(
+            lambda m: f"<{m.group(1)}trendline><{m.group(1)}name>{m.group(2)}</{m.group(1)}name>",
+            xml)
+    return hoist_namespaces(xml)
 
 
 def fix_drawing_part(xml: str) -> str:
