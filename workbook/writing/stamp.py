@@ -26,17 +26,19 @@ from __future__ import annotations
 import io
 import re
 import zipfile
+from copy import copy
 from dataclasses import dataclass
 from itertools import compress, count
 from operator import attrgetter, is_not
 from typing import NamedTuple
 
 from openpyxl.compat import safe_string
+from openpyxl.packaging.custom import CustomPropertyList, StringProperty
 from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
 from .cached import CachedValues, cached_cell, cached_form
-from .recording import CellRecord, RecordingWorkbook, same_value
+from .recording import CellRecord, RecordingWorkbook, fingerprint, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
     _FixedTimeZip,
     clean_properties,
@@ -60,11 +62,15 @@ def _escape(text: str) -> bytes:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").encode()
 
 
-def _text_element(text: str) -> bytes:
-    # openpyxl.xml.functions.whitespace: keep leading/trailing spaces of a non-blank text.
+def _opened(text: str) -> bytes:
+    """The end of the start tag of an element holding ``text``, and ``text``: openpyxl's
+    ``whitespace`` keeps the leading and trailing spaces of a non-blank text."""
     stripped = text.strip()
-    preserve = b' xml:space="preserve"' if stripped and stripped != text else b""
-    return b"<t" + preserve + b">" + _escape(text) + b"</t>"
+    return (b' xml:space="preserve">' if stripped and stripped != text else b">") + _escape(text)
+
+
+def _text_element(text: str) -> bytes:
+    return b"<t" + _opened(text) + b"</t>"
 
 
 def _value_span(element: bytes, data_type: str) -> tuple[int, int] | None:
@@ -206,16 +212,94 @@ def _cut(xml: bytes, elements: list[tuple[int, int]], slots: list[tuple[int, int
     return pieces, cut
 
 
-def _document_parts(recording: RecordingWorkbook) -> dict[str, bytes]:
+def _property_items(recording: RecordingWorkbook, name: str) -> list:
+    """The objects the part ``name`` (core or custom properties) is written from."""
+    return [recording.properties] if name == _CORE else list(recording.custom_doc_props.props)
+
+
+def _written_property_part(name: str, items: list) -> bytes:
+    if name == _CORE:
+        return tostring(items[0].to_tree())
+    properties = CustomPropertyList()
+    properties.props = items
+    return tostring(properties.to_tree())
+
+
+def _is_text(name: str, item: object, field: str) -> bool:
+    """Whether the part ``name`` writes ``item.field`` as an element's text: every field of
+    the core properties, the value of a custom text property (its name is an attribute)."""
+    return name == _CORE or field == "value" and type(item) is StringProperty
+
+
+def _texts(name: str, items: list) -> tuple[tuple, list[str]]:
+    """The shape of ``items`` (their types and fields, the texts left out) and their texts."""
+    shape, texts = [], []
+    for item in items:
+        fields = []
+        for field, value in vars(item).items():
+            if type(value) is str and value and _is_text(name, item, field):
+                texts.append(value)
+                fields.append(field)
+            else:
+                fields.append((field, fingerprint(value)))
+        shape.append((type(item), tuple(fields)))
+    return tuple(shape), texts
+
+
+_MARK = "\ue000%d\ue001"
+_MARKS = re.compile(_MARK.replace("%d", "([0-9]+)").encode())
+
+
+class _PropertyPart:
+    """A document properties part as the first exercise's bytes with a slot for each of
+    its texts: the part of another student's properties that differ in their texts alone
+    is those bytes with these texts, written as openpyxl and the XML writer write an
+    element's text (`_opened`; `clean_properties` has made them characters XML can carry)."""
+
+    def __init__(self, name: str, items: list) -> None:
+        self.name = name
+        self.shape, texts = _texts(name, items)
+        marked = [copy(item) for item in items]
+        count = 0
+        for item in marked:
+            for field, value in vars(item).items():
+                if type(value) is str and value and _is_text(name, item, field):
+                    setattr(item, field, _MARK % count)
+                    count += 1
+        pieces = _MARKS.split(_written_property_part(name, marked))
+        # Each text follows its element's start tag, whose ">" goes with it (`_opened`).
+        self.fixed = [piece[:-1] for piece in pieces[:-1:2]] + pieces[-1:]
+        self.order = [int(k) for k in pieces[1::2]]
+        self.usable = all(piece.endswith(b">") for piece in pieces[:-1:2]) \
+            and sorted(self.order) == list(range(count)) \
+            and self.written(items) == _written_property_part(name, items)
+
+    def written(self, items: list) -> bytes | None:
+        """The part of ``items``; None when they differ from the first's in more than texts."""
+        shape, texts = _texts(self.name, items)
+        if shape != self.shape:
+            return None
+        pieces = [self.fixed[0]]
+        for k, fixed in zip(self.order, self.fixed[1:], strict=True):
+            pieces += [_opened(texts[k]), fixed]
+        return b"".join(pieces)
+
+
+def _document_parts(recording: RecordingWorkbook,
+                    templates: dict[str, _PropertyPart] | None = None) -> dict[str, bytes]:
     """The parts written from the recording's own openpyxl objects, as ExcelWriter
-    writes them: the charts, the core and the custom document properties."""
+    writes them: the charts, the core and the custom document properties (from the
+    ``templates`` when their properties differ in texts alone)."""
     charts = [xml for ws in recording.worksheets for xml in ws.charts]
     parts = {f"xl/charts/chart{k}.xml": xml for k, xml in enumerate(charts, start=1)}
     stamp_properties(recording.properties)
     clean_properties(recording)
-    parts[_CORE] = tostring(recording.properties.to_tree())
-    if len(recording.custom_doc_props) >= 1:
-        parts[_CUSTOM] = tostring(recording.custom_doc_props.to_tree())
+    names = [_CORE, _CUSTOM] if len(recording.custom_doc_props) >= 1 else [_CORE]
+    for name in names:
+        items = _property_items(recording, name)
+        template = (templates or {}).get(name)
+        written = None if template is None else template.written(items)
+        parts[name] = _written_property_part(name, items) if written is None else written
     return parts
 
 
@@ -256,6 +340,9 @@ class ExerciseStamp:
         for name, xml in _document_parts(recording).items():
             if self.usable and xml != self._parts.get(name):
                 self._refuse(f"its part {name} is not reproduced")
+        templates = (_PropertyPart(name, _property_items(recording, name))
+                     for name in (_CORE, _CUSTOM) if name in self._parts)
+        self._templates = {template.name: template for template in templates if template.usable}
         self._documents = {name for name in self._parts
                            if name.startswith("xl/charts/chart") or name in (_CORE, _CUSTOM)}
 
@@ -370,7 +457,7 @@ class ExerciseStamp:
                 pieces[first:first + size] = [element] + [b""] * (size - 1)
             if edited:
                 parts[sheet.part] = b"".join(pieces)
-        documents = _document_parts(recording)
+        documents = _document_parts(recording, self._templates)
         if documents.keys() != self._documents:
             return None
         for name, xml in documents.items():
