@@ -13,6 +13,7 @@ from openpyxl.packaging.custom import IntProperty, StringProperty
 
 from compass.variants import load_class_template
 from workbook.writing import stamp
+from workbook.writing.cached import cached_float_texts, cached_form
 from workbook.writing.reproducible import clean_properties, stamp_properties
 
 from .test_stamp import NAMES, TEMPLATE, _exercise
@@ -92,3 +93,14 @@ def test_a_cell_whose_look_changes_is_not_stamped(template, first):
         other = _exercise(template, 7, "105", "F", "en", record=True)
         change(texts(other.workbook.worksheets[0])[0])
         assert first.stamp(other.workbook, other.cached) is None, change.__name__
+
+
+def test_cached_floats_are_written_together_as_one_by_one():
+    # The shortest text that reads back as the same double, but a whole number as Excel
+    # writes it ("25", not "25.0") up to 1e15: cached_form one value at a time.
+    values = [0.1, -0.0, 0.0, 25.0, -3.0, 1e15 - 1, 1e15, 1e16, 2.5e-300, 1 / 3, 123456.75, -1e-7]
+    expected = [b"0.1", b"0", b"0", b"25", b"-3", b"999999999999999", b"1000000000000000.0",
+                b"1e+16", b"2.5e-300", b"0.3333333333333333", b"123456.75", b"-1e-07"]
+    assert cached_float_texts(values) == expected
+    assert expected == [cached_form(v)[1].encode() for v in values]
+    assert cached_float_texts([]) == []

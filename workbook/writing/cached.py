@@ -15,10 +15,11 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Mapping
+from itertools import compress, count
 from xml.sax.saxutils import escape
 
-__all__ = ["CachedValues", "ERROR_VALUES", "cached_cell", "cached_form", "fill_cached_values",
-           "saved_values"]
+__all__ = ["CachedValues", "ERROR_VALUES", "cached_cell", "cached_form", "cached_float_texts",
+           "fill_cached_values", "saved_values"]
 
 CachedValues = Mapping[str, Mapping[str, object]]
 """Sheet title → cell reference ('B7') → the value its formula gives."""
@@ -49,6 +50,15 @@ def cached_form(value: object) -> tuple[str, str] | None:
     if number.is_integer() and abs(number) < 1e15:
         return "", str(int(number))  # as Excel writes a whole number: "25", not "25.0"
     return "", repr(number)  # the shortest text that reads back as the same double
+
+
+def cached_float_texts(values: list[float]) -> list[bytes]:
+    """The ``<v>`` text `cached_form` gives each of ``values`` (finite floats), encoded:
+    their ``repr`` made at C speed, but for the whole numbers."""
+    texts = list(map(repr, values))
+    for k in compress(count(), map(float.is_integer, values)):
+        texts[k] = cached_form(values[k])[1]
+    return list(map(str.encode, texts))
 
 
 def _cached(match: re.Match, value: object) -> str:

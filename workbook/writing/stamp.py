@@ -29,6 +29,7 @@ import zipfile
 from copy import copy
 from dataclasses import dataclass
 from itertools import compress, count
+from math import isfinite
 from operator import attrgetter, is_not
 from typing import NamedTuple
 
@@ -37,7 +38,7 @@ from openpyxl.packaging.custom import CustomPropertyList, StringProperty
 from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
-from .cached import CachedValues, cached_cell, cached_form
+from .cached import CachedValues, cached_cell, cached_float_texts, cached_form
 from .recording import CellRecord, RecordingWorkbook, fingerprint, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
     _FixedTimeZip,
@@ -417,21 +418,29 @@ class ExerciseStamp:
                        if not _written_alike(now_values[i], before_values[i])}
             index, cells = sheet.index, sheet.cells
             pieces = sheet.pieces.copy()
-            edited = False
             # A formula cell whose cached value alone changed, to one of the same type, gets
-            # its new text in its slot; any other change rewrites the cell's element.
+            # its new text in its slot (most are floats, written together); any other change
+            # rewrites the cell's element.
+            edited = False
+            float_slots, floats = [], []
             for now, before, i in zip(values.values(), map(before_cached.get, values),
                                       map(index.get, values), strict=True):
                 if now is before or i is None or i in changed \
                         or now == before and same_value(now, before):
                     continue
                 cell = cells[i]
+                if type(now) is float and cell.cached_type == "" and isfinite(now):
+                    float_slots.append(cell.slot)
+                    floats.append(now)
+                    continue
                 form = None if cell.cached_type is None or now is None else cached_form(now)
                 if form is not None and form[0] == cell.cached_type:
                     pieces[cell.slot] = form[1].encode()
                     edited = True
                 else:
                     changed.add(i)
+            for slot, text in zip(float_slots, cached_float_texts(floats), strict=True):
+                pieces[slot] = text
             for address in before_cached.keys() - values.keys():
                 if address in index:
                     changed.add(index[address])
@@ -455,7 +464,7 @@ class ExerciseStamp:
                 if element is None:
                     return None
                 pieces[first:first + size] = [element] + [b""] * (size - 1)
-            if edited:
+            if edited or floats:
                 parts[sheet.part] = b"".join(pieces)
         documents = _document_parts(recording, self._templates)
         if documents.keys() != self._documents:
@@ -466,8 +475,6 @@ class ExerciseStamp:
         out = io.BytesIO()
         with _FixedTimeZip(out, self._date_time) as archive:
             for name in self._names:
-                if name in parts:
-                    archive.add_finished(name, parts[name])
-                else:
-                    archive.add_deflated(name, self._deflated[name])
+                part = parts.get(name)
+                archive.add_deflated(name, self._deflated[name] if part is None else deflated(part))
         return out.getvalue()
