@@ -104,3 +104,20 @@ def test_cached_floats_are_written_together_as_one_by_one():
     assert cached_float_texts(values) == expected
     assert expected == [cached_form(v)[1].encode() for v in values]
     assert cached_float_texts([]) == []
+
+
+def test_a_record_keeps_a_cells_other_attributes_and_refuses_unknown_ones():
+    from openpyxl.styles import Alignment
+
+    from workbook.writing import styles
+    from workbook.writing.recording import CellRecord, RecordingWorkbook
+
+    record = CellRecord(1.5, "n", styles.LABEL, "0.00")
+    probe = RecordingWorkbook.style_probe(styles.LABEL, "0.00")  # a real cell in that look
+    assert repr(record.alignment) == repr(probe.alignment) and record._extra() == ()
+    plain = record.signature()
+    record.alignment = Alignment(horizontal="center")
+    assert record.alignment.horizontal == "center"
+    assert record.signature()[:4] == plain[:4] and record.signature() != plain
+    with pytest.raises(AttributeError):
+        record.colour = "red"  # no attribute of a cell: not silently recorded

@@ -132,20 +132,41 @@ def _data_type(value: object) -> str:
     return "?"
 
 
+def _other_attribute(name: str) -> property:
+    """A cell attribute a record keeps in its ``_extras`` once set; until then it reads
+    as a real cell in the record's named style and number format reads it."""
+
+    def get(record: CellRecord) -> object:
+        extras = record._extras  # noqa: SLF001
+        if extras is not None and name in extras:
+            return extras[name]
+        return getattr(RecordingWorkbook.style_probe(record.style, record.number_format), name)
+
+    def put(record: CellRecord, value: object) -> None:
+        if record._extras is None:  # noqa: SLF001
+            record._extras = {}  # noqa: SLF001
+        record._extras[name] = value  # noqa: SLF001
+
+    return property(get, put)
+
+
 class CellRecord:
     """One cell as the builders wrote it: value, data type, style, number format, and any
     other attribute set on it (an alignment)."""
 
-    _KNOWN = frozenset(("_value", "_look"))
-
     # A record refers to no workbook or sheet: a recording holds no reference cycle, so it
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
     # Its data type, style, number format and quote prefix are one tuple, its look: two
-    # recordings' cells are compared look by look (`workbook.writing.stamp`).
+    # recordings' cells are compared look by look (`workbook.writing.stamp`).  The other
+    # attributes a cell has (`_OTHER`) go to ``_extras``, None while none is set: a record
+    # has no ``__dict__``, so an attribute a cell has not cannot be set by mistake.
+    __slots__ = ("_value", "_look", "_extras")
+
     def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
                  number_format: str = "General", quote_prefix: bool = False) -> None:
         self._value = value
         self._look = (data_type, style, number_format, quote_prefix)
+        self._extras = None
 
     @property
     def value(self) -> object:
@@ -202,7 +223,7 @@ class CellRecord:
             setattr(self, attribute, value)
 
     def _extra(self) -> tuple:
-        return tuple(sorted((k, v) for k, v in vars(self).items() if k not in self._KNOWN))
+        return () if self._extras is None else tuple(sorted(self._extras.items()))
 
     def __getattr__(self, name: str) -> object:
         # Only for attributes never set: a style attribute read (cell.alignment.horizontal)
@@ -213,12 +234,18 @@ class CellRecord:
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
-        attributes = self.__dict__
-        data_type, style, number_format, quote = attributes["_look"]
-        kind = data_type if attributes["_value"] is not None else ""
-        extra = () if len(attributes) == len(self._KNOWN) else \
-            tuple((k, fingerprint(v)) for k, v in self._extra())
-        return (kind, style, number_format, quote, extra)
+        data_type, style, number_format, quote = self._look
+        kind = data_type if self._value is not None else ""
+        return (kind, style, number_format, quote,
+                tuple((k, fingerprint(v)) for k, v in self._extra()))
+
+
+_OTHER = ("alignment", "border", "comment", "fill", "font", "hyperlink", "pivotButton",
+          "protection")
+"""The attributes of an openpyxl cell besides its value, data type, named style, number
+format and quote prefix."""
+for _name in _OTHER:
+    setattr(CellRecord, _name, _other_attribute(_name))
 
 
 _REPLAYS: dict[tuple, tuple] = {}

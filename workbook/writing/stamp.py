@@ -39,7 +39,7 @@ from openpyxl.utils.cell import get_column_letter
 from openpyxl.xml.functions import tostring
 
 from .cached import CachedValues, cached_cell, cached_float_texts, cached_form
-from .recording import CellRecord, RecordingWorkbook, fingerprint, same_value
+from .recording import RecordingWorkbook, fingerprint, same_value
 from .reproducible import (  # the zip writer and the part finishing of the direct path
     _FixedTimeZip,
     clean_properties,
@@ -134,8 +134,6 @@ class _Sheet:
     cells: list[_Cell]
     looks: list[tuple]
     """`_LOOK` of each cell: its signature but for other attributes set on it."""
-    sizes: list[int]
-    """`_sizes` of the cells."""
     extras: dict[int, tuple]
     """Position → `CellRecord.signature` of each cell with another attribute set (an
     alignment)."""
@@ -148,13 +146,12 @@ class _Sheet:
 
 _LOOK = attrgetter("_look")
 _VALUE = attrgetter("_value")
-_PLAIN_SIZE = len(CellRecord._KNOWN)  # noqa: SLF001
-"""The attributes of a record with nothing else set."""
+_EXTRAS = attrgetter("_extras")
 
 
-def _sizes(records: list) -> list[int]:
-    """How many attributes each record has (`_PLAIN_SIZE` unless another one is set)."""
-    return list(map(len, map(vars, records)))
+def _with_extras(records: list) -> list[int]:
+    """The positions of the records with another attribute set (`CellRecord._extras`)."""
+    return list(compress(count(), map(_EXTRAS, records)))
 
 
 def _written_alike(a: object, b: object) -> bool:
@@ -359,7 +356,6 @@ class ExerciseStamp:
             self._refuse(f"the cells of {part} are not the cells of {ws.title!r}")
             return None
         records = list(ws.cells.values())
-        sizes = _sizes(records)
         slots = []  # each cell's slot, as a span in the finished part, and its cached type
         for address, cell in zip(addresses, records, strict=True):
             start, end = in_raw[address]
@@ -382,8 +378,7 @@ class ExerciseStamp:
                  for address, cell, (first, size, slot), (_, cached_type)
                  in zip(addresses, records, cut, slots, strict=True)]
         return _Sheet(ws.title, part, pieces, list(ws.cells), cells, list(map(_LOOK, records)),
-                      sizes, {i: records[i].signature() for i, size in enumerate(sizes)
-                              if size != _PLAIN_SIZE},
+                      {i: records[i].signature() for i in _with_extras(records)},
                       list(map(_VALUE, records)),
                       {cell.address: cell.cached for cell in cells if cell.cached is not None},
                       {cell.address: i for i, cell in enumerate(cells)})
@@ -405,8 +400,9 @@ class ExerciseStamp:
             # cells with another attribute set, compared exactly.
             if list(map(_LOOK, records)) != sheet.looks:
                 return None
-            if _sizes(records) != sheet.sizes \
-                    or any(records[i].signature() != look for i, look in sheet.extras.items()):
+            extras = _with_extras(records)
+            if extras != list(sheet.extras) \
+                    or any(records[i].signature() != sheet.extras[i] for i in extras):
                 return None
             values = (cached or {}).get(ws.title) or {}
             before_cached = sheet.cached
