@@ -158,8 +158,8 @@ class CellRecord:
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
     # Its data type, style, number format and quote prefix are one tuple, its look: two
     # recordings' cells are compared look by look (`workbook.writing.stamp`).  The other
-    # attributes a cell has (`_OTHER`) go to ``_extras``, None while none is set: a record
-    # has no ``__dict__``, so an attribute a cell has not cannot be set by mistake.
+    # attributes a cell has (`_OTHER`) go to ``_extras``, None while none is set.  A record
+    # has no ``__dict__``: an attribute a cell has not is neither set nor read by mistake.
     __slots__ = ("_value", "_look", "_extras")
 
     def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
@@ -224,13 +224,6 @@ class CellRecord:
 
     def _extra(self) -> tuple:
         return () if self._extras is None else tuple(sorted(self._extras.items()))
-
-    def __getattr__(self, name: str) -> object:
-        # Only for attributes never set: a style attribute read (cell.alignment.horizontal)
-        # is answered by a real cell in the same named style and number format.
-        if name.startswith("__"):
-            raise AttributeError(name)
-        return getattr(RecordingWorkbook.style_probe(self.style, self.number_format), name)
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
