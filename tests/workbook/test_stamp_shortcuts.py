@@ -121,3 +121,14 @@ def test_a_record_keeps_a_cells_other_attributes_and_refuses_unknown_ones():
     assert record.signature()[:4] == plain[:4] and record.signature() != plain
     with pytest.raises(AttributeError):
         record.colour = "red"  # no attribute of a cell: not silently recorded
+
+
+def test_pending_points_are_the_empty_point_cache_openpyxl_makes():
+    from openpyxl.chart.data_source import NumData
+
+    from workbook.writing.recording import PendingPoints
+
+    for values in ([], [1.5, -0.0, 2.0], [1, 2.5]):
+        pending = vars(PendingPoints(values)).copy()
+        assert pending.pop("values") is values and isinstance(pending.pop("points"), bytes)
+        assert pending == vars(NumData(formatCode="General", ptCount=len(values)))

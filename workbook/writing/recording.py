@@ -321,9 +321,10 @@ class PendingPoints(NumData):
     __elements__ = NumData.__elements__
 
     def __init__(self, values: list[float]) -> None:
-        super().__init__(formatCode="General", ptCount=len(values))
+        # What NumData's __init__ stores for these, without its descriptors' checks.
+        vars(self).update(formatCode="General", ptCount=len(values), pt=[])
         self.values = values
-        if all(type(v) is float for v in values) and all(map(math.isfinite, values)):
+        if set(map(type, values)) <= {float} and all(map(math.isfinite, values)):
             # Keyed on the bits, not on equality, which makes -0.0 ("-0") of 0.0 ("0").
             self.points = _float_points(array("d", values).tobytes())
         else:
