@@ -132,3 +132,19 @@ def test_pending_points_are_the_empty_point_cache_openpyxl_makes():
         pending = vars(PendingPoints(values)).copy()
         assert pending.pop("values") is values and isinstance(pending.pop("points"), bytes)
         assert pending == vars(NumData(formatCode="General", ptCount=len(values)))
+
+
+def test_a_cell_whose_other_attributes_change_is_not_stamped(template, first):
+    from openpyxl.styles import Alignment
+
+    def aligned(ws):
+        return [c for c in ws.cells.values() if c._extra()]
+
+    same = _exercise(template, 7, "106", "G", "en", record=True)
+    sheets = [ws for ws in same.workbook.worksheets if aligned(ws)]
+    assert sheets, "the exercise has cells with an alignment of their own"
+    other = _exercise(template, 7, "106", "G", "en", record=True)
+    cell = aligned(other.workbook[sheets[0].title])[0]
+    cell.alignment = Alignment(horizontal="right", vertical=cell.alignment.vertical)
+    assert first.stamp(other.workbook, other.cached) is None
+    assert first.stamp(same.workbook, same.cached) is not None

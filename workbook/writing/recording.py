@@ -145,6 +145,7 @@ def _other_attribute(name: str) -> property:
     def put(record: CellRecord, value: object) -> None:
         if record._extras is None:  # noqa: SLF001
             record._extras = {}  # noqa: SLF001
+            record._look += _WITH_EXTRAS  # noqa: SLF001
         record._extras[name] = value  # noqa: SLF001
 
     return property(get, put)
@@ -158,8 +159,9 @@ class CellRecord:
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
     # Its data type, style, number format and quote prefix are one tuple, its look: two
     # recordings' cells are compared look by look (`workbook.writing.stamp`).  The other
-    # attributes a cell has (`_OTHER`) go to ``_extras``, None while none is set.  A record
-    # has no ``__dict__``: an attribute a cell has not is neither set nor read by mistake.
+    # attributes a cell has (`_OTHER`) go to ``_extras``, None while none is set; once one
+    # is, the look ends with `_WITH_EXTRAS`.  A record has no ``__dict__``: an attribute a
+    # cell has not is neither set nor read by mistake.
     __slots__ = ("_value", "_look", "_extras")
 
     def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
@@ -191,8 +193,8 @@ class CellRecord:
 
     @style.setter
     def style(self, style: str) -> None:
-        data_type, _, number_format, quote = self._look
-        self._look = (data_type, style, number_format, quote)
+        look = self._look
+        self._look = (look[0], style, *look[2:])
 
     @property
     def number_format(self) -> str:
@@ -200,8 +202,8 @@ class CellRecord:
 
     @number_format.setter
     def number_format(self, number_format: str) -> None:
-        data_type, style, _, quote = self._look
-        self._look = (data_type, style, number_format, quote)
+        look = self._look
+        self._look = (*look[:2], number_format, *look[3:])
 
     @property
     def quotePrefix(self) -> bool:
@@ -209,16 +211,18 @@ class CellRecord:
 
     @quotePrefix.setter
     def quotePrefix(self, quote: bool) -> None:
-        self._look = (*self._look[:3], quote)
+        look = self._look
+        self._look = (*look[:3], quote, *look[4:])
 
     @property
     def _style(self) -> tuple:
-        return (*self._look[1:], self._extra())
+        return (*self._look[1:4], self._extra())
 
     @_style.setter
     def _style(self, style: tuple) -> None:
         name, number_format, quote, extra = style
-        self._look = (self._look[0], name, number_format, quote)
+        look = self._look
+        self._look = (look[0], name, number_format, quote, *look[4:])
         for attribute, value in extra:
             setattr(self, attribute, value)
 
@@ -227,12 +231,14 @@ class CellRecord:
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
-        data_type, style, number_format, quote = self._look
+        data_type, style, number_format, quote = self._look[:4]
         kind = data_type if self._value is not None else ""
         return (kind, style, number_format, quote,
                 tuple((k, fingerprint(v)) for k, v in self._extra()))
 
 
+_WITH_EXTRAS = ("other attributes",)
+"""What ends the look of a record with another attribute set (`CellRecord`)."""
 _OTHER = ("alignment", "border", "comment", "fill", "font", "hyperlink", "pivotButton",
           "protection")
 """The attributes of an openpyxl cell besides its value, data type, named style, number

@@ -133,7 +133,8 @@ class _Sheet:
     keys: list[tuple[int, int]]
     cells: list[_Cell]
     looks: list[tuple]
-    """`_LOOK` of each cell: its signature but for other attributes set on it."""
+    """`_LOOK` of each cell: its signature but for the other attributes set on it (only
+    that there are some)."""
     extras: dict[int, tuple]
     """Position → `CellRecord.signature` of each cell with another attribute set (an
     alignment)."""
@@ -146,14 +147,6 @@ class _Sheet:
 
 _LOOK = attrgetter("_look")
 _VALUE = attrgetter("_value")
-_EXTRAS = attrgetter("_extras")
-
-
-def _with_extras(records: list) -> list[int]:
-    """The positions of the records with another attribute set (`CellRecord._extras`)."""
-    return list(compress(count(), map(_EXTRAS, records)))
-
-
 def _written_alike(a: object, b: object) -> bool:
     """Whether two cell values are equal and written alike (1 and 1.0, 0.0 and -0.0 are
     not; `same_value`)."""
@@ -378,7 +371,8 @@ class ExerciseStamp:
                  for address, cell, (first, size, slot), (_, cached_type)
                  in zip(addresses, records, cut, slots, strict=True)]
         return _Sheet(ws.title, part, pieces, list(ws.cells), cells, list(map(_LOOK, records)),
-                      {i: records[i].signature() for i in _with_extras(records)},
+                      {i: record.signature() for i, record in enumerate(records)
+                       if record._extras is not None},  # noqa: SLF001
                       list(map(_VALUE, records)),
                       {cell.address: cell.cached for cell in cells if cell.cached is not None},
                       {cell.address: i for i, cell in enumerate(cells)})
@@ -392,18 +386,19 @@ class ExerciseStamp:
             return None
         parts: dict[str, bytes] = {}
         for ws, sheet in zip(recording.worksheets, self._sheets, strict=True):
-            records = list(ws.cells.values())
+            records = ws.cells.values()
             if ws.title != sheet.title or list(ws.cells) != sheet.keys:
                 return None
             # The cells' signatures compared at C speed, but for their data type when empty
             # (then a cell's value turning empty or filled is refused below) and for the few
-            # cells with another attribute set, compared exactly.
+            # cells with another attribute set (their looks say so), compared exactly.
             if list(map(_LOOK, records)) != sheet.looks:
                 return None
-            extras = _with_extras(records)
-            if extras != list(sheet.extras) \
-                    or any(records[i].signature() != sheet.extras[i] for i in extras):
-                return None
+            if sheet.extras:
+                cell_records = list(records)
+                if any(cell_records[i].signature() != signature
+                       for i, signature in sheet.extras.items()):
+                    return None
             values = (cached or {}).get(ws.title) or {}
             before_cached = sheet.cached
             now_values = list(map(_VALUE, records))
@@ -451,7 +446,7 @@ class ExerciseStamp:
                 if (value is None) != (before is None):
                     return None  # the signature's data type, which an empty cell has not
                 edited = True
-                data_type = records[i].data_type
+                data_type = sheet.looks[i][0]
                 if slot is not None and before_cached_value is None and now_cached is None:
                     pieces[slot] = _value_text(data_type, value)  # a plain value's slot
                     continue
