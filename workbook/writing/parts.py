@@ -26,41 +26,46 @@ CHART_PART = re.compile(r"xl/charts/chart[0-9]+\.xml")
 DRAWING_PART = re.compile(r"xl/drawings/drawing[0-9]+\.xml")
 """The zip member name of a drawing part (the anchors of a sheet's charts)."""
 
-_NAMED_TRENDLINE = re.compile(r'<((?:[A-Za-z0-9_]+:)?)trendline name="([^"]*)">')
-_PREFIX_DECLARATION = re.compile(r' xmlns:([A-Za-z0-9_]+)="([^"]*)"')
-_ROOT_NAME = re.compile(r"<(?![?!])[^\s>/]+")
+_NAMED_TRENDLINE = re.compile(rb'<((?:[A-Za-z0-9_]+:)?)trendline name="([^"]*)">')
+_PREFIX_DECLARATION = re.compile(rb' xmlns:([A-Za-z0-9_]+)="([^"]*)"')
+_ROOT_NAME = re.compile(rb"<(?![?!])[^\s>/]+")
+"""The parts are UTF-8 bytes; every byte these patterns name is ASCII, which no byte of a
+longer UTF-8 sequence is."""
 
 
-def hoist_namespaces(xml: str) -> str:
+def hoist_namespaces(xml: bytes) -> bytes:
     """``xml`` with every prefixed namespace declaration moved to the root element.
 
     Left as it is when one prefix stands for two namespaces (hoisting would change it).
     """
     pieces = _PREFIX_DECLARATION.split(xml)  # text, prefix, URI, text, prefix, URI, …, text
-    declared: dict[str, str] = {}
+    declared: dict[bytes, bytes] = {}
     for prefix, uri in zip(pieces[1::3], pieces[2::3], strict=True):
         if declared.setdefault(prefix, uri) != uri:
             return xml
     if not declared:
         return xml
-    body = "".join(pieces[::3])
+    body = b"".join(pieces[::3])
     root = _ROOT_NAME.search(body)
     if root is None:
         return xml
-    declarations = "".join(f' xmlns:{p}="{u}"' for p, u in declared.items())
+    declarations = b"".join(b' xmlns:%s="%s"' % item for item in declared.items())
     return body[:root.end()] + declarations + body[root.end():]
 
 
-def fix_chart_part(xml: str) -> str:
+def _named(found: re.Match) -> bytes:
+    prefix, name = found.groups()
+    return b"<%strendline><%sname>%s</%sname>" % (prefix, prefix, name, prefix)
+
+
+def fix_chart_part(xml: bytes) -> bytes:
     """The chart part ``xml`` with each trendline's name as the schema's element and its
     namespaces declared on the root."""
-    if 'trendline name="' in xml:  # the search below tries every "<": slow, so only then
-        xml = _NAMED_TRENDLINE.sub(
-            lambda m: f"<{m.group(1)}trendline><{m.group(1)}name>{m.group(2)}</{m.group(1)}name>",
-            xml)
+    if b'trendline name="' in xml:  # the search below tries every "<": slow, so only then
+        xml = _NAMED_TRENDLINE.sub(_named, xml)
     return hoist_namespaces(xml)
 
 
-def fix_drawing_part(xml: str) -> str:
+def fix_drawing_part(xml: bytes) -> bytes:
     """The drawing part ``xml`` with its namespaces declared on the root."""
     return hoist_namespaces(xml)

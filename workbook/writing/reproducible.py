@@ -197,9 +197,9 @@ def finished_part(name: str, data: bytes,
         values = sheet_values.get(int(part.group(1)))
         return fill_cached_values(data.decode("utf-8"), values).encode("utf-8") if values else data
     if CHART_PART.fullmatch(name):
-        return fix_chart_part(data.decode("utf-8")).encode("utf-8")
+        return fix_chart_part(data)
     if DRAWING_PART.fullmatch(name):
-        return fix_drawing_part(data.decode("utf-8")).encode("utf-8")
+        return fix_drawing_part(data)
     return data
 
 
