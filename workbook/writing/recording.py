@@ -132,21 +132,43 @@ def _data_type(value: object) -> str:
     return "?"
 
 
+def _other_attribute(name: str) -> property:
+    """A cell attribute a record keeps in its ``_extras`` once set; until then it reads
+    as a real cell in the record's named style and number format reads it."""
+
+    def get(record: CellRecord) -> object:
+        extras = record._extras  # noqa: SLF001
+        if extras is not None and name in extras:
+            return extras[name]
+        return getattr(RecordingWorkbook.style_probe(record.style, record.number_format), name)
+
+    def put(record: CellRecord, value: object) -> None:
+        if record._extras is None:  # noqa: SLF001
+            record._extras = {}  # noqa: SLF001
+            record._look += _WITH_EXTRAS  # noqa: SLF001
+        record._extras[name] = value  # noqa: SLF001
+
+    return property(get, put)
+
+
 class CellRecord:
     """One cell as the builders wrote it: value, data type, style, number format, and any
     other attribute set on it (an alignment)."""
 
-    _KNOWN = frozenset(("_value", "data_type", "style", "number_format", "quotePrefix"))
-
     # A record refers to no workbook or sheet: a recording holds no reference cycle, so it
     # is freed as soon as it is no longer used, without the cyclic garbage collector.
+    # Its data type, style, number format and quote prefix are one tuple, its look: two
+    # recordings' cells are compared look by look (`workbook.writing.stamp`).  The other
+    # attributes a cell has (`_OTHER`) go to ``_extras``, None while none is set; once one
+    # is, the look ends with `_WITH_EXTRAS`.  A record has no ``__dict__``: an attribute a
+    # cell has not is neither set nor read by mistake.
+    __slots__ = ("_value", "_look", "_extras")
+
     def __init__(self, value: object = None, data_type: str = "n", style: str = "Normal",
                  number_format: str = "General", quote_prefix: bool = False) -> None:
         self._value = value
-        self.data_type = data_type
-        self.style = style
-        self.number_format = number_format
-        self.quotePrefix = quote_prefix
+        self._look = (data_type, style, number_format, quote_prefix)
+        self._extras = None
 
     @property
     def value(self) -> object:
@@ -155,36 +177,74 @@ class CellRecord:
     @value.setter
     def value(self, value: object) -> None:
         self._value = value
-        self.data_type = data_type_of(value)
+        self._look = (data_type_of(value), *self._look[1:])
+
+    @property
+    def data_type(self) -> str:
+        return self._look[0]
+
+    @data_type.setter
+    def data_type(self, data_type: str) -> None:
+        self._look = (data_type, *self._look[1:])
+
+    @property
+    def style(self) -> str:
+        return self._look[1]
+
+    @style.setter
+    def style(self, style: str) -> None:
+        look = self._look
+        self._look = (look[0], style, *look[2:])
+
+    @property
+    def number_format(self) -> str:
+        return self._look[2]
+
+    @number_format.setter
+    def number_format(self, number_format: str) -> None:
+        look = self._look
+        self._look = (*look[:2], number_format, *look[3:])
+
+    @property
+    def quotePrefix(self) -> bool:
+        return self._look[3]
+
+    @quotePrefix.setter
+    def quotePrefix(self, quote: bool) -> None:
+        look = self._look
+        self._look = (*look[:3], quote, *look[4:])
 
     @property
     def _style(self) -> tuple:
-        return (self.style, self.number_format, self.quotePrefix, self._extra())
+        return (*self._look[1:4], self._extra())
 
     @_style.setter
     def _style(self, style: tuple) -> None:
-        self.style, self.number_format, self.quotePrefix, extra = style
-        for name, value in extra:
-            setattr(self, name, value)
+        name, number_format, quote, extra = style
+        look = self._look
+        self._look = (look[0], name, number_format, quote, *look[4:])
+        for attribute, value in extra:
+            setattr(self, attribute, value)
 
     def _extra(self) -> tuple:
-        return tuple(sorted((k, v) for k, v in vars(self).items() if k not in self._KNOWN))
-
-    def __getattr__(self, name: str) -> object:
-        # Only for attributes never set: a style attribute read (cell.alignment.horizontal)
-        # is answered by a real cell in the same named style and number format.
-        if name.startswith("__"):
-            raise AttributeError(name)
-        return getattr(RecordingWorkbook.style_probe(self.style, self.number_format), name)
+        return () if self._extras is None else tuple(sorted(self._extras.items()))
 
     def signature(self) -> tuple:
         """What the cell looks like apart from its value."""
-        attributes = self.__dict__
-        kind = attributes["data_type"] if attributes["_value"] is not None else ""
-        extra = () if len(attributes) == len(self._KNOWN) else \
-            tuple((k, fingerprint(v)) for k, v in self._extra())
-        return (kind, attributes["style"], attributes["number_format"],
-                attributes["quotePrefix"], extra)
+        data_type, style, number_format, quote = self._look[:4]
+        kind = data_type if self._value is not None else ""
+        return (kind, style, number_format, quote,
+                tuple((k, fingerprint(v)) for k, v in self._extra()))
+
+
+_WITH_EXTRAS = ("other attributes",)
+"""What ends the look of a record with another attribute set (`CellRecord`)."""
+_OTHER = ("alignment", "border", "comment", "fill", "font", "hyperlink", "pivotButton",
+          "protection")
+"""The attributes of an openpyxl cell besides its value, data type, named style, number
+format and quote prefix."""
+for _name in _OTHER:
+    setattr(CellRecord, _name, _other_attribute(_name))
 
 
 _REPLAYS: dict[tuple, tuple] = {}
@@ -267,9 +327,10 @@ class PendingPoints(NumData):
     __elements__ = NumData.__elements__
 
     def __init__(self, values: list[float]) -> None:
-        super().__init__(formatCode="General", ptCount=len(values))
+        # What NumData's __init__ stores for these, without its descriptors' checks.
+        vars(self).update(formatCode="General", ptCount=len(values), pt=[])
         self.values = values
-        if all(type(v) is float for v in values) and all(map(math.isfinite, values)):
+        if set(map(type, values)) <= {float} and all(map(math.isfinite, values)):
             # Keyed on the bits, not on equality, which makes -0.0 ("-0") of 0.0 ("0").
             self.points = _float_points(array("d", values).tobytes())
         else:
