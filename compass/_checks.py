@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .errors import InputError, NonFiniteInputError
@@ -15,7 +17,7 @@ def finite_array(name: str, value) -> np.ndarray:
         array = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise NonFiniteInputError(f"{name} must be numbers, got {value!r}") from None
-    if not np.all(np.isfinite(array)):
+    if not np.isfinite(array).all():
         raise NonFiniteInputError(f"{name} must be finite numbers, got {value!r}")
     return array
 
@@ -26,7 +28,7 @@ def finite_scalar(name: str, value) -> float:
         number = float(value)
     except (TypeError, ValueError):
         raise NonFiniteInputError(f"{name} must be a number, got {value!r}") from None
-    if not np.isfinite(number):
+    if not math.isfinite(number):
         raise NonFiniteInputError(f"{name} must be finite, got {value!r}")
     return number
 
