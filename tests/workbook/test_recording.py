@@ -7,12 +7,14 @@ format and quote prefix must agree, however often a look repeats.
 
 from __future__ import annotations
 
+import json
+
 import openpyxl
 import pytest
 
 from tests.workbook.test_textcells import HOSTILE
 from workbook.writing import recording, styles
-from workbook.writing.layout import BuildContext
+from workbook.writing.layout import BuildContext, FormulaColumn
 from workbook.writing.ledger import Ledger
 from workbook.writing.recording import RecordingWorkbook, fingerprint
 
@@ -20,6 +22,8 @@ from workbook.writing.recording import RecordingWorkbook, fingerprint
 def _write(sheet) -> None:
     """Texts, values, formulas and array formulas of every role, each look used more
     than once."""
+    sheet.text("J1", "=quoted", styles.EQUATION)  # the first cell of its look quoted,
+    sheet.text("J2", "plain", styles.EQUATION)  # the next not
     row = 1
     for text in ["Title", "", *HOSTILE, "Title", "x" * 1500, "a\r\nb\x00"]:
         sheet.text(f"A{row}", text, styles.LABEL)
@@ -41,6 +45,43 @@ def _write(sheet) -> None:
         row += 2
     sheet.label(f"A{row}", "sheet.swing", n=24)
     sheet.label(f"B{row}", "sheet.swing", n=24)
+    row += 1
+    sheet.values([f"A{row}", f"A{row + 1}", f"A{row + 2}"], [1, -0.0, 2.5], styles.GIVEN, "deg")
+    sheet.formula_rows(*_rows(row))
+
+
+def _rows(row: int) -> tuple:
+    """`Sheet.formula_rows` arguments: two rows of one column of each role, from ``row``."""
+    columns = [FormulaColumn("heading", "psi", role="given", kind="deg"),
+               FormulaColumn("count", "n", role="answer"),
+               FormulaColumn("deviation", "", "5.4", role="computed", kind="deg")]
+    cells = [[(f"B{r}", f"=A{r}*2"), (f"C{r}", f"=B{r}"), (f"D{r}", '="x"')]
+             for r in (row, row + 1)]
+    return columns, cells, [[1.0, -0.0], [2, 3.5], ["x", "y"]], 4
+
+
+def test_formula_rows_make_what_one_formula_per_cell_makes():
+    """The same cells and ledger entries, in the same order, as `Sheet.formula` row by row."""
+    for mode in ("solution", "exercise"):
+        made = []
+        for batch in (True, False):
+            wb = openpyxl.Workbook()
+            styles.register_styles(wb)
+            ctx = BuildContext(wb, Ledger(), None, mode=mode)
+            sheet = ctx.new_sheet("x", "X")
+            columns, cells, values, first = _rows(3)
+            if batch:
+                sheet.formula_rows(columns, cells, values, first)
+            else:
+                for i, row in enumerate(cells):
+                    for c, (column, (ref, formula)) in enumerate(zip(columns, row, strict=True)):
+                        sheet.formula(ref, formula, values[c][i], quantity=column.quantity,
+                                      name=column.name, equation=column.equation,
+                                      index=first + i, role=column.role, kind=column.kind)
+            made.append((_looks(wb.worksheets[0]._cells.items()), ctx.ledger.to_json(),  # noqa: SLF001
+                         ctx.ledger.given_names, ctx.cached))
+        assert made[0] == made[1]
+        assert [e["index"] for e in json.loads(made[0][1])] == [4, 4, 4, 5, 5, 5]
 
 
 def _looks(cells) -> dict:

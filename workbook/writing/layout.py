@@ -37,8 +37,8 @@ from .recording import (
 )
 from .textcells import text_cell, write_text
 
-__all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
-           "cell_ref"]
+__all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "FormulaColumn",
+           "Sheet", "absolute", "cell_ref"]
 
 MODES = ("solution", "exercise")
 
@@ -46,6 +46,18 @@ ANSWER, GIVEN, COMPUTED = "answer", "given", "computed"
 ROLES = (ANSWER, GIVEN, COMPUTED)
 """What a registered cell is to a student: an answer to fill in, given data (the
 measured δ), or computed (a check or cross-reference that keeps its formula)."""
+
+
+@dataclass(frozen=True)
+class FormulaColumn:
+    """What the registered cells of one column of `Sheet.formula_rows` share: the
+    arguments of `Sheet.formula` but the index."""
+
+    quantity: str
+    name: str = ""
+    equation: str = ""
+    role: str = ANSWER
+    kind: str = "general"
 
 
 @lru_cache(maxsize=4096)  # the builders name the same ranges for every student
@@ -91,14 +103,18 @@ class BuildContext:
 
     def style(self, cell, style: str, number_format: str = "General") -> None:
         """Give ``cell`` a named style and a number format, reusing a cached style array."""
+        if type(cell) is CellRecord:
+            # What a named style does to an openpyxl cell: it resets the quote prefix.
+            cell._style = (style, number_format, False, ())  # noqa: SLF001
+            return
         key = (style, number_format)
         cached = self._styles.get(key)
         if cached is None:
             cell.style = style
             cell.number_format = number_format
             self._styles[key] = copy(cell._style)  # noqa: SLF001
-        else:  # a recording's style is a tuple, which needs no copy
-            cell._style = cached if type(cached) is tuple else copy(cached)  # noqa: SLF001
+        else:
+            cell._style = copy(cached)  # noqa: SLF001
 
     @property
     def exercise(self) -> bool:
@@ -148,7 +164,7 @@ class Sheet:
         self.ws = ws
         self._cell = ws.cell  # a builder asks for thousands of cells
         self._records = ws.cells if isinstance(ws, RecordingWorksheet) else None
-        self._looks = ctx._styles  # noqa: SLF001
+        self._cached: dict[str, object] | None = None
 
     @property
     def title(self) -> str:
@@ -161,14 +177,11 @@ class Sheet:
     # -- plain cells -------------------------------------------------------------------
     def _recorded(self, key: tuple[int, int], value: object, data_type: str, style: str,
                   number_format: str, quote: bool = False) -> CellRecord | None:
-        """On a recording, the new cell at ``key`` holding ``value`` in a look the build
-        has already given a cell with nothing else set: what the general path (a cell,
-        its value, `BuildContext.style`) makes, made at once.  None otherwise."""
+        """On a recording, the new cell at ``key`` holding ``value``: what the general
+        path (a cell, its value, `BuildContext.style`) makes, made at once.  None
+        otherwise."""
         records = self._records
         if records is None or key in records:
-            return None
-        look = self._looks.get((style, number_format))
-        if look is None or look[2] or look[3]:  # unknown, or with a quote prefix or more
             return None
         record = records[key] = CellRecord(value, data_type, style, number_format, quote)
         return record
@@ -193,9 +206,18 @@ class Sheet:
         return self.text(ref, self.ctx.t(key, **values), style)
 
     def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
-        key = cell_coordinates(ref)
-        value = float(value) if isinstance(value, _FLOATS) else value
-        number_format = styles.FORMATS[kind]
+        return self._value(cell_coordinates(ref), value, style, styles.FORMATS[kind])
+
+    def values(self, refs: Sequence[str], values: Sequence[float | int], style: str = styles.INPUT,
+               kind: str = "general") -> None:
+        """`value` at each of ``refs``."""
+        number_format, put = styles.FORMATS[kind], self._value
+        for ref, value in zip(refs, values, strict=True):
+            put(cell_coordinates(ref), value, style, number_format)
+
+    def _value(self, key: tuple[int, int], value: float | int, style: str, number_format: str):
+        if type(value) is not float and isinstance(value, _FLOATS):
+            value = float(value)
         record = self._recorded(key, value, data_type_of(value), style, number_format)
         if record is not None:
             return record
@@ -233,33 +255,57 @@ class Sheet:
         ctx.ledger.add(entry)
         if role == GIVEN and name:
             ctx.ledger.declare_given(name)
-        key = cell_coordinates(ref)
-        exercise = ctx.mode == "exercise"
-        blank = exercise and role == ANSWER
-        if blank:
-            value, style = None, styles.ANSWER
-        elif exercise and role == GIVEN:
-            value, style = entry.expected, styles.GIVEN
-        else:
+        self._registered(cell_coordinates(ref), ref, formula, entry.expected,
+                         *_written(ctx.mode, role, kind))
+        return entry
+
+    def formula_rows(self, columns: Sequence[FormulaColumn],
+                     cells: Sequence[Sequence[tuple[str, str]]], values: Sequence[Sequence],
+                     first_index: int = 0) -> None:
+        """Row by row, `formula` for every (ref, formula) of ``cells[i]``, under
+        ``columns[c]`` with the expected value ``values[c][i]`` and the index
+        ``first_index + i``: the same cells and ledger entries, for less work per cell."""
+        ctx = self.ctx
+        title = self.ws.title
+        if not cells:
+            return
+        plans = []
+        for column, (ref, _) in zip(columns, cells[0], strict=True):
+            _check(title, ref, column.role, column.quantity)
+            if column.role == GIVEN and column.name:
+                ctx.ledger.declare_given(column.name)
+            plans.append((column.name, column.quantity, column.equation, column.role == ANSWER,
+                          _written(ctx.mode, column.role, column.kind)))
+        add, registered = ctx.ledger.add, self._registered
+        for index, (row, row_values) in enumerate(
+                zip(cells, zip(*values, strict=True), strict=True), start=first_index):
+            for (ref, formula), expected, (name, quantity, equation, answer, written) in zip(
+                    row, row_values, plans, strict=True):
+                if type(expected) is not float:
+                    expected = _plain(expected)
+                add(LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
+                                answer))
+                registered(cell_coordinates(ref), ref, formula, expected, *written)
+
+    def _registered(self, key: tuple[int, int], ref: str, formula: str, expected: float | str,
+                    shown: int, style: str, number_format: str) -> None:
+        """The cell of a registered formula, as `_written` shows it."""
+        if shown == _FORMULA:
             value = formula
-            self.cache(ref, entry.expected)
-            style = styles.GIVEN if role == GIVEN else styles.FORMULA
-        number_format = styles.FORMATS[kind]
+            self.cache(ref, expected)
+        else:
+            value = expected if shown == _EXPECTED else None
         if self._recorded(key, value, data_type_of(value), style, number_format) is None:
             cell = self._cell(*key)
-            if not blank:
+            if shown != _BLANK:
                 cell.value = value
-            ctx.style(cell, style, number_format)
-        return entry
+            self.ctx.style(cell, style, number_format)
 
     def _entry(self, ref: str, name: str, index: int, formula: str, expected,
                quantity: str, equation: str, role: str, title: str) -> LedgerEntry:
         """The ledger entry of one cell (on the sheet ``title``), its role and quantity
         checked."""
-        if role not in ROLES:
-            raise ValueError(f"{title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
-        if quantity not in QUANTITIES:
-            quantity_named(quantity)  # raises, naming the closed set
+        _check(title, ref, role, quantity)
         if type(expected) is not float:
             expected = _plain(expected)
         return LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
@@ -267,9 +313,9 @@ class Sheet:
 
     def cache(self, ref: str, value: object) -> None:
         """Record ``value`` as the cached value of the formula at ``ref``."""
-        cached = self.ctx.cached.get(self.title)
-        if cached is None:  # no throw-away dict per call, as setdefault would make
-            cached = self.ctx.cached[self.title] = {}
+        cached = self._cached
+        if cached is None:
+            cached = self._cached = self.ctx.cached.setdefault(self.ws.title, {})
         cached[ref] = value
 
     def array(self, ref: str, formula: str, expected, *, quantity: str, equation: str = "",
@@ -376,6 +422,30 @@ def _set_page(ws: Worksheet, print_area: str, landscape: bool, freeze: str | Non
     if freeze:
         ws.freeze_panes = freeze
         ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
+
+
+def _check(title: str, ref: str, role: str, quantity: str) -> None:
+    """Refuse a registered cell's unknown role or quantity."""
+    if role not in ROLES:
+        raise ValueError(f"{title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
+    if quantity not in QUANTITIES:
+        quantity_named(quantity)  # raises, naming the closed set
+
+
+_BLANK, _EXPECTED, _FORMULA = range(3)
+
+
+@lru_cache(maxsize=len(MODES) * len(ROLES) * len(styles.FORMATS))
+def _written(mode: str, role: str, kind: str) -> tuple[int, str, str]:
+    """What a registered cell of ``role`` shows in ``mode`` (`Sheet.formula`): nothing
+    (an exercise's answer), its expected value (an exercise's given data) or its formula;
+    its style and number format."""
+    exercise = mode == "exercise"
+    if exercise and role == ANSWER:
+        return _BLANK, styles.ANSWER, styles.FORMATS[kind]
+    if exercise and role == GIVEN:
+        return _EXPECTED, styles.GIVEN, styles.FORMATS[kind]
+    return _FORMULA, styles.GIVEN if role == GIVEN else styles.FORMULA, styles.FORMATS[kind]
 
 
 def _plain(value: float | str | np.floating) -> float | str:

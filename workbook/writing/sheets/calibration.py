@@ -20,14 +20,14 @@ leaves that part out: it needs the true iron, which the student is to find.
 from __future__ import annotations
 
 import math
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 
 from compass.calibration import SQRT_ITERATIONS, SWING_HEADINGS, solve_calibration
 
 from .. import styles
-from ..layout import BuildContext, Sheet, absolute, cell_ref
+from ..layout import BuildContext, FormulaColumn, Sheet, absolute, cell_ref
 from .charts import CHART_ROWS, projection_chart
 from .methods import GRID_INDEX
 
@@ -54,20 +54,27 @@ def _matrix(sh: Sheet, top: int, col: int, formula, expected, *, name: str,
     sh.ctx.define(name, sh.ws, f"{cell_ref(col, top)}:{cell_ref(col + 2, top + 2)}")
 
 
-@cache
-def _sample_cells(row: int) -> tuple[str, str, str]:
-    """The cells of x, y, z of sample row ``row``."""
-    return f"B{row}", f"C{row}", f"D{row}"
-
-
-@cache
-def _design_formulas(row: int) -> tuple[tuple[str, str, str], ...]:
-    """(cell, formula, defined name) of the design columns E…J of sample row ``row``."""
+def _design_formulas(row: int) -> tuple[tuple[str, str], ...]:
+    """(cell, formula) of the design columns E…J of sample row ``row``."""
     b, c, d = f"$B{row}", f"$C{row}", f"$D{row}"
     design = (f"={b}^2+{c}^2-2*{d}^2", f"={b}^2-2*{c}^2+{d}^2", f"={b}*{c}", f"={b}*{d}",
               f"={c}*{d}", f"={b}^2+{c}^2+{d}^2")
-    return tuple((cell_ref(col, row), formula, "cal_r" if col == 10 else f"cal_u{col - 4}")
-                 for col, formula in enumerate(design, start=5))
+    return tuple((cell_ref(col, row), formula) for col, formula in enumerate(design, start=5))
+
+
+_DESIGN_COLUMNS = tuple(FormulaColumn("field", "cal_r" if col == 10 else f"cal_u{col - 4}",
+                                      role="computed", kind="field") for col in range(5, 11))
+"""The design columns E…J: u₁…u₅ and r."""
+
+
+@lru_cache(maxsize=16)
+def _sample_rows(n: int) -> tuple[tuple[str, ...], tuple[tuple[str, ...], ...], tuple]:
+    """The cells of ``n`` samples: their numbers (A), x, y and z (B, C, D, one tuple per
+    column), and each row's design cells (`_design_formulas`)."""
+    rows = range(_TOP, _TOP + n)
+    return (tuple(f"A{row}" for row in rows),
+            tuple(tuple(f"{column}{row}" for row in rows) for column in "BCD"),
+            tuple(_design_formulas(row) for row in rows))
 
 
 def _samples(sh: Sheet, study, n: int) -> int:
@@ -76,16 +83,14 @@ def _samples(sh: Sheet, study, n: int) -> int:
     sh.header(_TOP - 1, 1, ["i", "x [A/m]", "y [A/m]", "z [A/m]", *_DESIGN, "r = x²+y²+z²",
                             "c_x", "c_y", "c_z", "|c|", "|c|² − B²"])
     # Python floats: the same IEEE operations as numpy's scalars, without their overhead.
-    for i, (x, y, z) in enumerate(np.asarray(study.run.samples, dtype=float).tolist()):
-        row = _TOP + i
-        sh.value(f"A{row}", i + 1, styles.LABEL, "int")
-        for ref, value in zip(_sample_cells(row), (x, y, z), strict=True):
-            sh.value(ref, value, styles.GIVEN, "field")
-        values = (x * x + y * y - 2 * z * z, x * x - 2 * y * y + z * z, x * y, x * z, y * z,
-                  x * x + y * y + z * z)
-        for (ref, formula, name), value in zip(_design_formulas(row), values, strict=True):
-            sh.formula(ref, formula, value, quantity="field", index=i, name=name,
-                       role="computed", kind="field")
+    samples = np.asarray(study.run.samples, dtype=float).tolist()
+    numbers, sample_cells, design_cells = _sample_rows(n)
+    sh.values(numbers, range(1, n + 1), styles.LABEL, "int")
+    for refs, values in zip(sample_cells, zip(*samples, strict=True), strict=True):
+        sh.values(refs, values, styles.GIVEN, "field")
+    design = [(x * x + y * y - 2 * z * z, x * x - 2 * y * y + z * z, x * y, x * z, y * z,
+               x * x + y * y + z * z) for x, y, z in samples]
+    sh.formula_rows(_DESIGN_COLUMNS, design_cells, list(zip(*design, strict=True)))
     for col, stem in ((2, "x"), (3, "y"), (4, "z"), *((4 + k, f"u{k}") for k in range(1, 6)),
                       (10, "r")):
         ctx.define(f"cal_{stem}", sh.ws, f"{cell_ref(col, _TOP)}:{cell_ref(col, last)}")
@@ -195,7 +200,6 @@ def _square_root(sh: Sheet, study, top: int) -> int:
     return row + 4
 
 
-@cache
 def _corrected_formulas(row: int) -> tuple[tuple[str, str], ...]:
     """(cell, formula) of c = W⁻¹(b − V) in columns K…M of sample row ``row``, then of
     |c| and |c|² − B² in N and O."""
@@ -208,6 +212,18 @@ def _corrected_formulas(row: int) -> tuple[tuple[str, str], ...]:
             (f"N{row}", f"=SQRT(SUMSQ(K{row}:M{row}))"), (f"O{row}", f"=N{row}^2-cal_B^2"))
 
 
+_CORRECTED_COLUMNS = (*(FormulaColumn("field", f"cal_c{axis}", role="computed", kind="field")
+                        for axis in "xyz"),
+                      FormulaColumn("field", "cal_mag", kind="field"),
+                      FormulaColumn("field", "cal_res", role="computed", kind="field"))
+"""c_x, c_y, c_z, |c| (an answer) and |c|² − B² (`_corrected_formulas`)."""
+
+
+@lru_cache(maxsize=16)
+def _corrected_rows(first: int, last: int) -> tuple[tuple[tuple[str, str], ...], ...]:
+    return tuple(_corrected_formulas(row) for row in range(first, last + 1))
+
+
 def _corrected(sh: Sheet, study, last: int) -> None:
     """c = W⁻¹(b − V), |c| and |c|² − B² in columns K…O of every sample row."""
     cal = study.calibration
@@ -215,17 +231,9 @@ def _corrected(sh: Sheet, study, last: int) -> None:
     magnitude = (corrected**2).sum(axis=1) ** 0.5
     components, sizes = corrected.tolist(), magnitude.tolist()
     b2 = cal.field_strength**2
-    for n, row in enumerate(range(_TOP, last + 1)):
-        formulas = _corrected_formulas(row)
-        (size_ref, size_formula), (res_ref, res_formula) = formulas[3:]
-        for i, (ref, formula) in enumerate(formulas[:3]):
-            sh.formula(ref, formula, components[n][i], quantity="field",
-                       name=f"cal_c{'xyz'[i]}", index=n, role="computed", kind="field")
-        sh.formula(size_ref, size_formula, sizes[n], quantity="field", name="cal_mag", index=n,
-                   kind="field")
-        # Python's float ** 2 is numpy's scalar power: pow(), not the array's x·x
-        sh.formula(res_ref, res_formula, sizes[n] ** 2 - b2, quantity="field", name="cal_res",
-                   index=n, role="computed", kind="field")
+    # Python's float ** 2 is numpy's scalar power: pow(), not the array's x·x
+    sh.formula_rows(_CORRECTED_COLUMNS, _corrected_rows(_TOP, last),
+                    [*zip(*components, strict=True), sizes, [size ** 2 - b2 for size in sizes]])
     for col, name in ((11, "cal_cx"), (12, "cal_cy"), (13, "cal_cz"), (14, "cal_mag"),
                       (15, "cal_res")):
         sh.ctx.define(name, sh.ws, f"{cell_ref(col, _TOP)}:{cell_ref(col, last)}")

@@ -10,14 +10,14 @@ spreadsheet computed them and the corrected ones beside them.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 
 from compass.solve import SwingResult
 
 from .. import styles
-from ..layout import BuildContext, Sheet, cell_ref
+from ..layout import BuildContext, FormulaColumn, Sheet, cell_ref
 from . import charts
 
 __all__ = ["build_swing_sheets", "build_swing_sheet", "deviation_formula", "SwingLayout",
@@ -159,6 +159,22 @@ def _row_formulas(r: int, noise: bool) -> tuple[str, str, tuple[tuple[str, str],
                                   for column in TABLE[1:])
 
 
+@lru_cache(maxsize=64)
+def _table_cells(n_rows: int, noise: bool) -> tuple[tuple[str, ...], tuple[str, ...], tuple]:
+    """The ψ cells, the noise cells and each row's (cell, formula) pairs (`_row_formulas`)
+    of a table of ``n_rows`` rows."""
+    rows = [_row_formulas(FIRST_ROW + i, noise) for i in range(n_rows)]
+    return tuple(psi for psi, _, _ in rows), tuple(cell for _, cell, _ in rows), \
+        tuple(formulas for _, _, formulas in rows)
+
+
+@lru_cache(maxsize=64)
+def _formula_columns(n: int) -> tuple[FormulaColumn, ...]:
+    """The registered columns of swing ``n``'s table, δ to δk²."""
+    return tuple(FormulaColumn(column.quantity, f"{column.stem}_{n}", column.equation,
+                               column.role, column.number_kind) for column in TABLE[1:])
+
+
 def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     comp = result.compensation
     table = comp.table
@@ -185,18 +201,11 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
 
     # As Python floats (the same numbers, read faster); the formulas are the same in every build.
     values = {column.stem: np.asarray(table.column(column.stem)).tolist() for column in TABLE}
-    noise_deg = np.asarray(result.swing.noise_deg).tolist() if noise else None
-    columns = [(values[column.stem], f"{column.stem}_{n}", column.quantity, column.equation,
-                column.role, column.number_kind) for column in TABLE[1:]]
-    for i, psi_value in enumerate(values["psi"]):
-        psi, noise_cell, formulas = _row_formulas(FIRST_ROW + i, noise)
-        sh.value(psi, psi_value, styles.GIVEN, TABLE[0].number_kind)
-        if noise:
-            sh.value(noise_cell, noise_deg[i], styles.GIVEN, "deg")
-        for (column, name, quantity, equation, role, kind), (ref, formula) in zip(
-                columns, formulas, strict=True):
-            sh.formula(ref, formula, column[i], quantity=quantity, equation=equation, name=name,
-                       index=i, role=role, kind=kind)
+    psi_cells, noise_cells, formulas = _table_cells(lay.n_rows, noise)
+    sh.values(psi_cells, values["psi"], styles.GIVEN, TABLE[0].number_kind)
+    if noise:
+        sh.values(noise_cells, np.asarray(result.swing.noise_deg).tolist(), styles.GIVEN, "deg")
+    sh.formula_rows(_formula_columns(n), formulas, [values[column.stem] for column in TABLE[1:]])
     for name in COLUMNS:
         ctx.define(f"{name}_{n}", ws, lay.column_ref(name))
 
