@@ -109,13 +109,15 @@ def _page_log(print_area: str) -> list:
     sheet = recorded.new_sheet("x", "X")
     sheet.widths({"A": 30, "B": 14.5})
     sheet.page(print_area, freeze="A6", fit_height=2)
+    sheet.height(4, 58)
     return recorded.workbook.log
 
 
 def test_print_setup_repeated_from_memory_is_logged_as_made(monkeypatch):
     monkeypatch.setattr(recording, "_REPLAYS", {})
     first = _page_log("A1:H40")  # made by the setup's own calls
-    assert len(recording._REPLAYS) == 2  # noqa: SLF001
+    assert len(recording._REPLAYS) == 3  # noqa: SLF001
+    assert first[-1] == ("sheet0.row_dimensions[4].height=", "58.0")
     assert first == _page_log("A1:H40")  # the second time from memory
     assert ("sheet0.column_dimensions[\'B\'].width=", "14.5") in first
     assert ("sheet0.print_title_rows=", "'1:5'") in first
@@ -131,3 +133,9 @@ def test_pending_points_are_written_by_value_bits():
         expected = "".join(f'<pt idx="{i}"><v>{safe_string(v)}</v></pt>'
                            for i, v in enumerate(values))
         assert PendingPoints(values).points == expected.encode()
+
+
+def test_a_row_height_is_set_on_an_openpyxl_sheet():
+    wb = openpyxl.Workbook()
+    BuildContext(wb, Ledger(), None).new_sheet("x", "X").height(4, 58)
+    assert wb.worksheets[0].row_dimensions[4].height == 58

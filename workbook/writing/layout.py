@@ -78,8 +78,10 @@ def cell_ref(col: int, row: int) -> str:
 _FLOATS = (float, np.floating)
 
 
-def _quoted(title: str) -> str:
-    return "'" + title.replace("'", "''") + "'"
+@lru_cache(maxsize=4096)  # the builders define the same names for every student
+def _reference(title: str, ref: str) -> str:
+    """``ref`` on the sheet ``title`` as a defined name refers to it: 'X'!$B$7."""
+    return "'" + title.replace("'", "''") + "'!" + absolute(ref)
 
 
 @dataclass
@@ -147,7 +149,7 @@ class BuildContext:
             self.ledger.declare_given(name)
         if name in self.names:
             raise ValueError(f"defined name {name!r} is defined twice")
-        text = f"{_quoted(ws.title)}!{absolute(ref)}"
+        text = _reference(ws.title, ref)
         if isinstance(self.workbook, RecordingWorkbook):
             self.workbook.record_name(name, text)  # no openpyxl object needed: it is logged
         else:
@@ -390,6 +392,10 @@ class Sheet:
     def widths(self, widths: Mapping[str, float]) -> None:
         self._setup(_set_widths, tuple(widths.items()))
 
+    def height(self, row: int, points: float) -> None:
+        """The height of row ``row`` [pt]."""
+        self._setup(_set_height, row, float(points))
+
     def page(self, print_area: str, *, landscape: bool = True, freeze: str | None = None,
              fit_height: int = 0) -> None:
         """Print setup: A4, landscape, fit to one page wide; frozen panes."""
@@ -405,6 +411,10 @@ class Sheet:
 def _set_widths(ws: Worksheet, widths: tuple[tuple[str, float], ...]) -> None:
     for column, width in widths:
         ws.column_dimensions[column].width = width
+
+
+def _set_height(ws: Worksheet, row: int, points: float) -> None:
+    ws.row_dimensions[row].height = points
 
 
 def _set_page(ws: Worksheet, print_area: str, landscape: bool, freeze: str | None,

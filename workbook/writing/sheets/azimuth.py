@@ -79,7 +79,7 @@ def build_azimuth(ctx: BuildContext) -> None:
     row = _scalar_rows(sh, row, scalars)
     sh.label(f"A{row}", "az.roll_note", styles.NOTE)
     sh.merge(f"A{row}:F{row}")
-    ws.row_dimensions[row].height = 28
+    sh.height(row, 28)
     row += 2
 
     # Rotation matrices, element by element (eq. 4.15, 4.17).
@@ -117,7 +117,7 @@ def build_azimuth(ctx: BuildContext) -> None:
         row += 4
     sh.label(f"A{row}", "az.C_note", styles.NOTE)
     sh.merge(f"A{row}:F{row}")
-    ws.row_dimensions[row].height = 28
+    sh.height(row, 28)
     row += 2
 
     sh.label(f"A{row}", "az.levelled_block", styles.HEADER)
@@ -148,7 +148,7 @@ def build_azimuth(ctx: BuildContext) -> None:
     row = _scalar_rows(sh, row, results)
     sh.label(f"A{row}", "az.atan2_note", styles.NOTE)
     sh.merge(f"A{row}:F{row + 1}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     row += 2
     sh.widths({"A": 52, "B": 19, "C": 19, "D": 19, "E": 20, "F": 18})
     sh.page(f"A1:F{row}", landscape=False, freeze="B5")

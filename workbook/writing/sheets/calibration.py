@@ -292,7 +292,7 @@ def _heading(sh: Sheet, study, top: int) -> int:
     row = top + 1
     sh.label(f"A{row}", "cal.heading_note", styles.NOTE)
     sh.merge(f"A{row}:O{row + 1}")
-    sh.ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     row += 3
     sh.label(f"A{row}", "cal.true_hard")
     for i, value in enumerate(study.model.h):
@@ -377,7 +377,7 @@ def build_calibration(ctx: BuildContext) -> None:
     sh.label("A2", "cal.subtitle", styles.SUBTITLE)
     sh.label("A3", "cal.method", styles.NOTE)
     sh.merge("A3:O4")
-    sh.ws.row_dimensions[3].height = 45
+    sh.height(3, 45)
     plan = ctx.results.scenario.calibration
     for i, (key, value, kind) in enumerate((("cal.samples", n, "int"),
                                             ("cal.noise", plan.noise_A_per_m, "field"),
@@ -389,7 +389,7 @@ def build_calibration(ctx: BuildContext) -> None:
     if ctx.exercise:
         sh.label("A10", "cal.exercise", styles.WARNING)
         sh.merge("A10:O11")
-        sh.ws.row_dimensions[10].height = 30
+        sh.height(10, 30)
     last = _samples(sh, study, n)
     row = _square_root(sh, study, _fit(sh, study, last + 2, last))
     _corrected(sh, study, last)

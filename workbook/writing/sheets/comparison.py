@@ -27,7 +27,7 @@ def build_comparison(ctx: BuildContext) -> None:
     headers = [ctx.t("compare.quantity"), ctx.t("metric.equation")]
     headers += [ctx.t("compare.swing", n=n) for n in swings]
     sh.header(4, 1, headers)
-    sh.ws.row_dimensions[4].height = 30
+    sh.height(4, 30)
     row = 5
     sh.label(f"A{row}", "compare.points")
     sh.text(f"B{row}", "", styles.EQUATION)
@@ -63,7 +63,7 @@ def build_comparison(ctx: BuildContext) -> None:
     row += 1
     sh.label(f"A{row}", "compare.lesson", styles.NOTE)
     sh.merge(f"A{row}:{cell_ref(2 + len(swings), row)}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     row += 2
     layouts = {n: (ctx.sheets[f"swing_{n}"], SwingLayout(len(result.swing.psi_deg)))
                for n, result in swings.items()}

@@ -70,6 +70,11 @@ def _lines(text: str, width: float) -> int:
                for part in text.split("\n"))
 
 
+@lru_cache(maxsize=8)
+def _top_aligned(horizontal: str | None) -> Alignment:
+    return Alignment(horizontal=horizontal, vertical="top")
+
+
 def _height(lines: int) -> float:
     return min(_MAX_ROW_PT, math.ceil(lines * _LINE_PT + _PAD_PT))
 
@@ -167,9 +172,9 @@ def build_errata(ctx: BuildContext) -> None:
             sh.formula(f"{column}{row}", formula, value, quantity="erratum", role="computed",
                        kind="metric")
             cell = ws[f"{column}{row}"]
-            cell.alignment = Alignment(horizontal=cell.alignment.horizontal, vertical="top")
+            cell.alignment = _top_aligned(cell.alignment.horizontal)
         merged_width = WIDTHS["B"] + WIDTHS["C"] + WIDTHS["D"]
-        ws.row_dimensions[row].height = max(30, _height(_lines(what.value, merged_width)))
+        sh.height(row, max(30, _height(_lines(what.value, merged_width))))
         row += 1
     row += 1
     sh.label(f"A{row}", "errata.list", styles.HEADER)
@@ -192,7 +197,7 @@ def build_errata(ctx: BuildContext) -> None:
             sh.text(f"{column}{row}", text, styles.EQUATION_TOP if column == "A" else styles.NOTE)
         if ctx.exercise:
             sh.merge(f"E{row}:H{row}")
-        ws.row_dimensions[row].height = height
+        sh.height(row, height)
         row += 1
     if ctx.exercise:
         sh.label(f"A{row}", "errata.exercise_note", styles.NOTE)

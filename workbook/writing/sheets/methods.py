@@ -190,7 +190,7 @@ def _table(sh: Sheet, comparison: MethodComparison, headings: tuple[int, ...], t
         sh.header(row, 1, [ctx.t(f"methods.table.{method}"),
                            ctx.t("methods.table.true") if method == _LIVE[0] else ""]
                   + [ctx.t("methods.swing", n=n) for n in headings])
-        sh.ws.row_dimensions[row].height = 30
+        sh.height(row, 30)
         row += 1
         errors = {n: comparison.grid_error(method, n) for n in headings}
         for i, index in enumerate(psi):

@@ -180,6 +180,6 @@ def build_parameters(ctx: BuildContext) -> None:
     row += 2
     sh.label(f"A{row}", "param.footer_exercise" if ctx.exercise else "param.footer", styles.NOTE)
     sh.merge(f"A{row}:E{row + 2}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     sh.widths({"A": 46, "B": 16, "C": 15, "D": 16, "E": 44})
     sh.page(f"A1:E{row + 2}", landscape=False, freeze="A5")

@@ -45,7 +45,7 @@ def build_readme(ctx: BuildContext) -> None:
         for i in range(1, 7):
             cell = sh.label(f"A{row}", f"readme.exercise.{i}", styles.NOTE)
             sh.merge(f"A{row}:C{row}")
-            ws.row_dimensions[row].height = _note_height(str(cell.value), _WIDTH_AC)
+            sh.height(row, _note_height(str(cell.value), _WIDTH_AC))
             row += 1
         row += 1
     if ctx.identity:
@@ -77,7 +77,7 @@ def build_readme(ctx: BuildContext) -> None:
         sh.label(f"A{row}", f"{name}.name", style)
         sh.label(f"B{row}", key, styles.NOTE)
         sh.merge(f"B{row}:C{row}")
-        ws.row_dimensions[row].height = 20
+        sh.height(row, 20)
         row += 1
     row += 1
     sh.label(f"A{row}", "readme.sheets", styles.HEADER)
@@ -93,15 +93,15 @@ def build_readme(ctx: BuildContext) -> None:
         sh.label(f"B{row}", f"{text}_exercise" if ctx.exercise and key == "parameters" else text,
                  styles.NOTE)
         sh.merge(f"B{row}:C{row}")
-        ws.row_dimensions[row].height = 26
+        sh.height(row, 26)
         row += 1
     row += 1
     sh.label(f"A{row}", "readme.names", styles.NOTE)
     sh.merge(f"A{row}:C{row + 1}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     row += 2
     sh.label(f"A{row}", "readme.source", styles.NOTE)
     sh.merge(f"A{row}:C{row + 1}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     sh.widths(_WIDTHS)
     sh.page(f"A1:C{row + 1}", landscape=False)

@@ -138,7 +138,7 @@ def build_scu(ctx: BuildContext) -> None:
     row += 1
     sh.label(f"A{row}", "scu.note", styles.NOTE)
     sh.merge(f"A{row}:F{row + 2}")
-    ws.row_dimensions[row].height = 40
+    sh.height(row, 40)
     row += 3
     sh.widths({"A": 50, "B": 17, "C": 17, "D": 17, "E": 15, "F": 34})
     sh.page(f"A1:F{row}", landscape=False)

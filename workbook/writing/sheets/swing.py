@@ -192,7 +192,7 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
     if noise:
         headers.append(ctx.t("col.noise"))
     sh.header(HEADER_ROW, 1, headers)
-    ws.row_dimensions[HEADER_ROW].height = 58  # four wrapped lines: the Czech headers are longer
+    sh.height(HEADER_ROW, 58)  # four wrapped lines: the Czech headers are longer
 
     # Right-hand panel: coefficients (vertical, x⁶ first) and metrics.
     coef_row = FIRST_ROW
@@ -249,7 +249,7 @@ def build_swing_sheet(ctx: BuildContext, n: int, result: SwingResult) -> Sheet:
                  zeros=", ".join(POWERS[:unused]))
         sh.merge(f"J{row}:L{row + 3}")
         for extra in range(4):
-            ws.row_dimensions[row + extra].height = 30
+            sh.height(row + extra, 30)
         row += 5
 
     row = _metrics(ctx, sh, n, comp, row)

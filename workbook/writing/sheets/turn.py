@@ -149,7 +149,7 @@ def build_turn(ctx: BuildContext) -> None:
     note = last + 2
     sh.label(f"A{note}", "turn.erratum", styles.NOTE)
     sh.merge(f"A{note}:F{note + 1}")
-    ws.row_dimensions[note].height = 30
+    sh.height(note, 30)
 
     def make():
         chart = _chart(ctx.t("turn.chart"), ctx.t("turn.chart_x"), ctx.t("turn.col_error"),
