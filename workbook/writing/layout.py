@@ -70,6 +70,14 @@ def absolute(ref: str) -> str:
     return f"{first}:${get_column_letter(high_col)}${high_row}"
 
 
+@lru_cache(maxsize=1024)  # the builders' arrays are at the same places for every student
+def _array_cells(ref: str) -> tuple[tuple[tuple[str, tuple[int, int]], ...], ...]:
+    """The cells of the range ``ref``, row by row: (address, (row, column)) of each."""
+    min_col, min_row, max_col, max_row = range_boundaries(ref)
+    return tuple(tuple((cell_ref(col, row), (row, col)) for col in range(min_col, max_col + 1))
+                 for row in range(min_row, max_row + 1))
+
+
 def cell_ref(col: int, row: int) -> str:
     """Column and row numbers (1-based) → 'B7'."""
     return f"{get_column_letter(col)}{row}"
@@ -205,7 +213,7 @@ class Sheet:
         return cell
 
     def label(self, ref: str, key: str, style: str | None = styles.LABEL, **values: object):
-        return self.text(ref, self.ctx.t(key, **values), style)
+        return self.text(ref, label(key, self.ctx.lang, **values), style)
 
     def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
         return self._value(cell_coordinates(ref), value, style, styles.FORMATS[kind])
@@ -253,11 +261,15 @@ class Sheet:
         """
         ctx = self.ctx
         title = self.ws.title
-        entry = self._entry(ref, name, index, formula, expected, quantity, equation, role, title)
+        _check(title, ref, role, quantity)
+        if type(expected) is not float:
+            expected = _plain(expected)
+        entry = LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
+                            role == ANSWER)
         ctx.ledger.add(entry)
         if role == GIVEN and name:
             ctx.ledger.declare_given(name)
-        self._registered(cell_coordinates(ref), ref, formula, entry.expected,
+        self._registered(cell_coordinates(ref), ref, formula, expected,
                          *_written(ctx.mode, role, kind))
         return entry
 
@@ -278,7 +290,8 @@ class Sheet:
                 ctx.ledger.declare_given(column.name)
             plans.append((column.name, column.quantity, column.equation, column.role == ANSWER,
                           _written(ctx.mode, column.role, column.kind)))
-        add, registered = ctx.ledger.add, self._registered
+        add, records = ctx.ledger.add, self._records
+        cached = self._cache_dict() if any(plan[4][0] == _FORMULA for plan in plans) else None
         for index, (row, row_values) in enumerate(
                 zip(cells, zip(*values, strict=True), strict=True), start=first_index):
             for (ref, formula), expected, (name, quantity, equation, answer, written) in zip(
@@ -287,38 +300,43 @@ class Sheet:
                     expected = _plain(expected)
                 add(LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
                                 answer))
-                registered(cell_coordinates(ref), ref, formula, expected, *written)
+                shown, style, number_format = written
+                value = _shown_value(shown, formula, expected)
+                if shown == _FORMULA:
+                    cached[ref] = expected
+                key = cell_coordinates(ref)
+                # the one-step path of `_recorded`, without a call per cell
+                if records is not None and key not in records:
+                    records[key] = CellRecord(value, data_type_of(value), style, number_format)
+                else:
+                    self._unrecorded(key, value, shown, style, number_format)
 
     def _registered(self, key: tuple[int, int], ref: str, formula: str, expected: float | str,
                     shown: int, style: str, number_format: str) -> None:
         """The cell of a registered formula, as `_written` shows it."""
+        value = _shown_value(shown, formula, expected)
         if shown == _FORMULA:
-            value = formula
             self.cache(ref, expected)
-        else:
-            value = expected if shown == _EXPECTED else None
         if self._recorded(key, value, data_type_of(value), style, number_format) is None:
-            cell = self._cell(*key)
-            if shown != _BLANK:
-                cell.value = value
-            self.ctx.style(cell, style, number_format)
+            self._unrecorded(key, value, shown, style, number_format)
 
-    def _entry(self, ref: str, name: str, index: int, formula: str, expected,
-               quantity: str, equation: str, role: str, title: str) -> LedgerEntry:
-        """The ledger entry of one cell (on the sheet ``title``), its role and quantity
-        checked."""
-        _check(title, ref, role, quantity)
-        if type(expected) is not float:
-            expected = _plain(expected)
-        return LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
-                           role == ANSWER)
+    def _unrecorded(self, key: tuple[int, int], value: object, shown: int, style: str,
+                    number_format: str) -> None:
+        """The general path of `_registered`: a cell, its value, `BuildContext.style`."""
+        cell = self._cell(*key)
+        if shown != _BLANK:
+            cell.value = value
+        self.ctx.style(cell, style, number_format)
 
     def cache(self, ref: str, value: object) -> None:
         """Record ``value`` as the cached value of the formula at ``ref``."""
+        self._cache_dict()[ref] = value
+
+    def _cache_dict(self) -> dict[str, object]:
         cached = self._cached
         if cached is None:
             cached = self._cached = self.ctx.cached.setdefault(self.ws.title, {})
-        cached[ref] = value
+        return cached
 
     def array(self, ref: str, formula: str, expected, *, quantity: str, equation: str = "",
               name: str = "", role: str = ANSWER, kind: str = "general",
@@ -333,29 +351,29 @@ class Sheet:
         if role == GIVEN:
             raise ValueError(f"{self.title}!{ref}: an array formula is an answer or computed, "
                              "not given data")
-        min_col, min_row, max_col, max_row = range_boundaries(ref)
-        rows, cols = max_row - min_row + 1, max_col - min_col + 1
-        values = np.asarray(expected, dtype=float).reshape(rows, cols)
-        entries = []
         ctx, title = self.ctx, self.title
+        _check(title, ref, role, quantity)
+        cells = _array_cells(ref)
+        values = np.asarray(expected, dtype=float).reshape(len(cells), len(cells[0])).tolist()
         written = not (ctx.exercise and role == ANSWER)
         style = styles.FORMULA if written else styles.ANSWER
         number_format = styles.FORMATS[kind]
-        for r, row_values in enumerate(values.tolist()):
-            row = min_row + r
-            for c, value in enumerate(row_values):
-                column = min_col + c
-                address = cell_ref(column, row)
-                entry = self._entry(address, name, first_index + r * cols + c, formula,
-                                    value, quantity, equation, role, title)
-                ctx.ledger.add(entry)
+        entries = []
+        add = ctx.ledger.add
+        index = first_index
+        for row_cells, row_values in zip(cells, values, strict=True):
+            for (address, key), value in zip(row_cells, row_values, strict=True):
+                entry = LedgerEntry(title, address, name, index, formula, value, quantity,
+                                    equation, role == ANSWER)
+                add(entry)
                 entries.append(entry)
+                index += 1
                 if written:
-                    self.cache(address, entry.expected)
-                if self._recorded((row, column), None, "n", style, number_format) is None:
-                    ctx.style(self._cell(row, column), style, number_format)
+                    self.cache(address, value)
+                if self._recorded(key, None, "n", style, number_format) is None:
+                    ctx.style(self._cell(*key), style, number_format)
         if written:
-            self.ws[cell_ref(min_col, min_row)] = ArrayFormula(ref, formula)
+            self._cell(*cells[0][0][1]).value = ArrayFormula(ref, formula)
         return entries
 
     def named_rows(self, row: int, rows: Sequence[tuple], columns: str = "ABEF") -> int:
@@ -456,6 +474,11 @@ def _written(mode: str, role: str, kind: str) -> tuple[int, str, str]:
     if exercise and role == GIVEN:
         return _EXPECTED, styles.GIVEN, styles.FORMATS[kind]
     return _FORMULA, styles.GIVEN if role == GIVEN else styles.FORMULA, styles.FORMATS[kind]
+
+
+def _shown_value(shown: int, formula: str, expected: float | str) -> object:
+    """What a registered cell holds (`_written`)."""
+    return formula if shown == _FORMULA else expected if shown == _EXPECTED else None
 
 
 def _plain(value: float | str | np.floating) -> float | str:

@@ -52,13 +52,14 @@ def build_comparison(ctx: BuildContext) -> None:
     sh.label(f"A{row}", "coef.title", styles.HEADER)
     sh.merge(f"A{row}:{cell_ref(2 + len(swings), row)}")
     row += 1
+    coefficients = {n: result.compensation.coefficients_x6_first().tolist()
+                    for n, result in swings.items()}
     for k in range(7):
         sh.text(f"A{row}", POWERS[k], styles.LABEL)
         sh.text(f"B{row}", ctx.eq("6.8"), styles.EQUATION)
-        for j, (n, result) in enumerate(swings.items()):
-            sh.formula(cell_ref(3 + j, row), f"=INDEX(coef_{n},{k + 1})",
-                       result.compensation.coefficients_x6_first()[k], quantity="coefficient",
-                       equation="6.8", role="computed", kind="coef")
+        for j, n in enumerate(swings):
+            sh.formula(cell_ref(3 + j, row), f"=INDEX(coef_{n},{k + 1})", coefficients[n][k],
+                       quantity="coefficient", equation="6.8", role="computed", kind="coef")
         row += 1
     row += 1
     sh.label(f"A{row}", "compare.lesson", styles.NOTE)

@@ -10,14 +10,14 @@ jakékoli zatáčce", erratum ``text-4.2.4-any-turn``).
 
 from __future__ import annotations
 
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 
 from compass.turn import EXAMPLE_BANK_DEG, turn_reading, turn_table
 
 from .. import styles
-from ..layout import BuildContext
+from ..layout import BuildContext, FormulaColumn
 from .charts import CHART_ROWS, _chart, _made_once, _series
 
 __all__ = ["build_turn", "TURN_BANK_DEG", "TURN_HEADING_DEG", "TABLE_STEP_DEG"]
@@ -65,6 +65,19 @@ def _table_formulas(r: int) -> tuple[str, str]:
     b_row = tuple(f"({f[1:]})" for f in _body_field(f"$A{r}"))
     hx, hy, _ = (f"({f[1:]})" for f in _levelled(b_row, "turn_pitch", "turn_roll"))
     return _reading(hx, hy), _error(f"B{r}", f"$A{r}")
+
+
+_TABLE_COLUMNS = (FormulaColumn("heading", "turn_table_reading", "4.6–4.7", kind="deg"),
+                  FormulaColumn("deviation", "turn_table_error", kind="deg"))
+
+
+@lru_cache(maxsize=16)
+def _table_cells(first: int, n: int) -> tuple[tuple[str, ...], tuple]:
+    """The ψ cells of a table of ``n`` rows from row ``first``, and each row's (cell,
+    formula) of the reading and the error."""
+    rows = range(first, first + n)
+    return (tuple(f"A{r}" for r in rows),
+            tuple(tuple(zip((f"B{r}", f"C{r}"), _table_formulas(r), strict=True)) for r in rows))
 
 
 def build_turn(ctx: BuildContext) -> None:
@@ -134,14 +147,9 @@ def build_turn(ctx: BuildContext) -> None:
     first = row + 1
     headings = np.arange(0, 360 + TABLE_STEP_DEG, TABLE_STEP_DEG)
     readings, errors = turn_table(TURN_BANK_DEG, headings, incl, g=g)
-    for i, psi in enumerate(headings):
-        r = first + i
-        sh.value(f"A{r}", int(psi), styles.GIVEN, "int")
-        reading, error = _table_formulas(r)
-        sh.formula(f"B{r}", reading, float(readings[i]), quantity="heading",
-                   equation="4.6–4.7", name="turn_table_reading", index=i, kind="deg")
-        sh.formula(f"C{r}", error, float(errors[i]), quantity="deviation",
-                   name="turn_table_error", index=i, kind="deg")
+    psi_cells, formulas = _table_cells(first, len(headings))
+    sh.values(psi_cells, [int(psi) for psi in headings], styles.GIVEN, "int")
+    sh.formula_rows(_TABLE_COLUMNS, formulas, [readings.tolist(), errors.tolist()])
     last = first + len(headings) - 1
     for name, col in (("turn_table_psi", "A"), ("turn_table_reading", "B"),
                       ("turn_table_error", "C")):
