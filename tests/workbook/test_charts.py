@@ -110,3 +110,20 @@ def test_an_exercise_chart_has_no_cache_for_the_answers():
     assert residual.yVal.numRef.numCache is None  # δk is the student's to compute
     delta = built.workbook["Swing 24"]._charts[0].series[0]  # noqa: SLF001
     assert len(delta.yVal.numRef.numCache.pt) == 25  # δ is given data
+
+
+def test_a_series_over_cells_shown_before_shares_their_points_until_a_cell_changes():
+    from workbook.writing.layout import BuildContext
+    from workbook.writing.ledger import Ledger
+    from workbook.writing.recording import RecordingWorkbook
+    from workbook.writing.sheets.charts import _points
+
+    ctx = BuildContext(RecordingWorkbook(), Ledger(), None)
+    sheet = ctx.new_sheet("x", "X")
+    sheet.values(["A1", "A2"], [0.0, 1.5])
+    first = _points(ctx, sheet.ws, 1, 1, 2)
+    assert _points(ctx, sheet.ws, 1, 1, 2) is first
+    sheet.cell("A1").value = -0.0  # equal to 0.0, but written "-0"
+    changed = _points(ctx, sheet.ws, 1, 1, 2)
+    assert changed is not first
+    assert changed.points == b'<pt idx="0"><v>-0</v></pt><pt idx="1"><v>1.5</v></pt>'

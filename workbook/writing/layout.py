@@ -108,6 +108,9 @@ class BuildContext:
     """Sheet key ('swing_24') → worksheet."""
     cached: dict[str, dict[str, object]] = field(default_factory=dict)
     """Sheet title → cell → the core's value of the formula written there."""
+    chart_points: dict[tuple, tuple] = field(default_factory=dict, repr=False)
+    """A chart series' points made in this build: (sheet title, column, first row, last
+    row) → (the values, their point cache) (`workbook.writing.sheets.charts`)."""
     _styles: dict = field(default_factory=dict, repr=False)
     """(named style, number format) → the cell style array, applied by copy (fast)."""
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from functools import cache
+from operator import is_
 
 from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import NumData
@@ -150,11 +151,23 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
     points = _values(ctx, ws, col, first, last)
     if points is not None:
         if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, points)):
-            points = PendingPoints(points)
+            points = _pending(ctx, (ws.title, col, first, last), points)
         else:
             points = number_points(points)
     if _TRACES:
         _TRACES[-1].append(((ws.title, col, first, last), points))
+    return points
+
+
+def _pending(ctx: BuildContext, source: tuple, values: list[float]) -> PendingPoints:
+    """The `PendingPoints` of ``values`` read from ``source`` (sheet, column, rows): those
+    of an earlier series of this build over the same cells when they read the very same
+    number objects (a swing's ψ is in three charts)."""
+    made = ctx.chart_points.get(source)
+    if made is not None and len(made[0]) == len(values) and all(map(is_, made[0], values)):
+        return made[1]
+    points = PendingPoints(values)
+    ctx.chart_points[source] = (values, points)
     return points
 
 
