@@ -149,8 +149,8 @@ def compensation_table(psi_deg, delta_deg, trendline: Fit) -> CompensationTable:
 def thesis_metrics(table: CompensationTable) -> ThesisMetrics:
     """Eq. 6.11–6.14 as the spreadsheet computed them (N = number of rows, 25 for 24 headings)."""
     n = len(table.psi)
-    total_error = float(np.mean(table.dk2))
-    variance = float(np.mean(table.delta**2))
+    total_error = float(table.dk2.mean())
+    variance = float((table.delta**2).mean())
     std_dev = float(np.sqrt(variance))
     efficiency = 100.0 * np.sqrt(total_error) / std_dev if std_dev > 0 else float("inf")
     as_printed = std_dev / total_error if total_error > 0 else float("inf")
@@ -159,14 +159,14 @@ def thesis_metrics(table: CompensationTable) -> ThesisMetrics:
 
 def corrected_metrics(table: CompensationTable) -> CorrectedMetrics:
     """The metrics with the right names and units (see `CorrectedMetrics`)."""
-    residual_rms = float(np.sqrt(np.mean(table.dk2)))
-    deviation_rms = float(np.sqrt(np.mean(table.delta**2)))
+    residual_rms = float(np.sqrt(table.dk2.mean()))
+    deviation_rms = float(np.sqrt((table.delta**2).mean()))
     remaining = 100.0 * residual_rms / deviation_rms if deviation_rms > 0 else float("inf")
     return CorrectedMetrics(
         residual_rms=residual_rms,
-        residual_max=float(np.max(np.abs(table.dk))),
+        residual_max=float(np.abs(table.dk).max()),
         deviation_rms=deviation_rms,
-        deviation_std=float(np.std(table.delta)),
+        deviation_std=float(table.delta.std()),
         remaining_percent=float(remaining),
         reduction_percent=float(100.0 - remaining),
     )
@@ -174,7 +174,7 @@ def corrected_metrics(table: CompensationTable) -> CorrectedMetrics:
 
 def max_determined_order(psi_deg) -> int:
     """The highest polynomial order the distinct headings determine (points − 1)."""
-    return len(np.unique(finite_array("psi", psi_deg))) - 1
+    return len(set(finite_array("psi", psi_deg).tolist())) - 1  # 0.0 and -0.0 are one point
 
 
 def compensate(psi_deg, delta_deg, order: int = 6, *, reduce_order: bool = False) -> Compensation:

@@ -96,7 +96,7 @@ class PolynomialBasis(Basis):
 
     def column_scales(self, x: np.ndarray) -> np.ndarray:
         """(max |x|)^j: equivalent to fitting in x / max|x|, the usual cure for eq. 6.4."""
-        reach = float(np.max(np.abs(x))) if len(x) else 1.0
+        reach = float(np.abs(x).max()) if len(x) else 1.0
         return (reach if reach > 0 else 1.0) ** np.arange(self.order + 1)
 
     def describe(self) -> str:
