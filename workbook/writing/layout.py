@@ -200,7 +200,9 @@ class Sheet:
         return record
 
     def text(self, ref: str, text: str, style: str | None = None):
-        key = cell_coordinates(ref)
+        return self._text(cell_coordinates(ref), text, style)
+
+    def _text(self, key: tuple[int, int], text: str, style: str | None):
         if style and self._records is not None:
             value, quote = text_cell(text)
             record = self._recorded(key, value, "n" if value is None else "s", style,
@@ -407,8 +409,8 @@ class Sheet:
             self.ws.merged_cells.add(CellRange(ref))
 
     def header(self, row: int, first_col: int, labels: Sequence[str]) -> None:
-        for offset, text in enumerate(labels):
-            self.text(cell_ref(first_col + offset, row), text, styles.HEADER)
+        for col, text in enumerate(labels, start=first_col):
+            self._text((row, col), text, styles.HEADER)
 
     def widths(self, widths: Mapping[str, float]) -> None:
         self._setup(_set_widths, tuple(widths.items()))

@@ -38,7 +38,8 @@ class Parameter:
     def value_in(self, scenario) -> float | int:
         """This parameter's value in ``scenario`` (a `compass.scenario.Scenario`)."""
         if self.section == "deviation":
-            return scenario.pi if self.key == "pi" else scenario.coefficients.as_dict()[self.key]
+            return scenario.pi if self.key == "pi" else float(getattr(scenario.coefficients,
+                                                                      self.key))
         value = getattr(getattr(scenario, self.section), self.key)
         return value if self.axis is None else value[self.axis]
 
