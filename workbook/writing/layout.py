@@ -203,12 +203,12 @@ class Sheet:
         return self._text(cell_coordinates(ref), text, style)
 
     def _text(self, key: tuple[int, int], text: str, style: str | None):
-        if style and self._records is not None:
+        records = self._records
+        if style and records is not None and key not in records:  # `_recorded`, inline
             value, quote = text_cell(text)
-            record = self._recorded(key, value, "n" if value is None else "s", style,
-                                    "General", quote)
-            if record is not None:
-                return record
+            record = records[key] = CellRecord(value, "n" if value is None else "s", style,
+                                               "General", quote)
+            return record
         cell = write_text(self._cell(*key), text)
         if style:
             quote = cell.quotePrefix

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from functools import cache
 from operator import is_
 
+import numpy as np
 from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import NumData
 from openpyxl.chart.shapes import GraphicalProperties
@@ -64,7 +65,7 @@ def _chart(title: str, x_title: str, y_title: str, width: float, height: float) 
 
 def _deviation_axis(delta) -> tuple[int, int]:
     """Whole-degree bounds of the δ axis: the data with a margin above and below."""
-    low, high = float(min(delta)), float(max(delta))
+    low, high = float(np.min(delta)), float(np.max(delta))
     span = max(high - low, 1.0)
     return math.floor(low - 0.1 * span), math.ceil(high + 0.1 * span)
 
