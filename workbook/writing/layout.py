@@ -364,18 +364,20 @@ class Sheet:
         style = styles.FORMULA if written else styles.ANSWER
         number_format = styles.FORMATS[kind]
         entries = []
-        add = ctx.ledger.add
+        add, recorded = ctx.ledger.add, self._recorded
+        cached = self._cache_dict() if written else None
+        answer = role == ANSWER
         index = first_index
         for row_cells, row_values in zip(cells, values, strict=True):
             for (address, key), value in zip(row_cells, row_values, strict=True):
                 entry = LedgerEntry(title, address, name, index, formula, value, quantity,
-                                    equation, role == ANSWER)
+                                    equation, answer)
                 add(entry)
                 entries.append(entry)
                 index += 1
                 if written:
-                    self.cache(address, value)
-                if self._recorded(key, None, "n", style, number_format) is None:
+                    cached[address] = value
+                if recorded(key, None, "n", style, number_format) is None:
                     ctx.style(self._cell(*key), style, number_format)
         if written:
             self._cell(*cells[0][0][1]).value = ArrayFormula(ref, formula)
