@@ -310,8 +310,7 @@ class Sheet:
                 if shown == _FORMULA:
                     cached[ref] = expected
                 key = cell_coordinates(ref)
-                # the one-step path of `_recorded`, without a call per cell
-                if records is not None and key not in records:
+                if records is not None and key not in records:  # `_recorded`, inline
                     records[key] = CellRecord(value, data_type_of(value), style, number_format)
                 else:
                     self._unrecorded(key, value, shown, style, number_format)
@@ -321,8 +320,11 @@ class Sheet:
         """The cell of a registered formula, as `_written` shows it."""
         value = _shown_value(shown, formula, expected)
         if shown == _FORMULA:
-            self.cache(ref, expected)
-        if self._recorded(key, value, data_type_of(value), style, number_format) is None:
+            self._cache_dict()[ref] = expected
+        records = self._records
+        if records is not None and key not in records:  # `_recorded`, inline
+            records[key] = CellRecord(value, data_type_of(value), style, number_format)
+        else:
             self._unrecorded(key, value, shown, style, number_format)
 
     def _unrecorded(self, key: tuple[int, int], value: object, shown: int, style: str,
