@@ -291,5 +291,6 @@ def simulate_calibration_run(model: IronModel, n_samples: int, *, total: float =
     roll = rng.uniform(-tilt, tilt, n_samples)
     samples = (np.eye(3) + model.S) @ _body_fields(heading, pitch, roll, total, inclination_deg)
     samples = samples[:, :, 0] + model.h + noise * rng.standard_normal((n_samples, 3))
-    acc = np.array([accelerations(theta, gamma) for theta, gamma in zip(pitch, roll, strict=True)])
+    acc = np.array([accelerations(theta, gamma)  # as Python floats: the same numbers, read faster
+                    for theta, gamma in zip(pitch.tolist(), roll.tolist(), strict=True)])
     return CalibrationRun(samples, heading, pitch, roll, acc[:, 0], acc[:, 1], noise)
