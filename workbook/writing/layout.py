@@ -37,8 +37,8 @@ from .recording import (
 )
 from .textcells import text_cell, write_text
 
-__all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "Sheet", "absolute",
-           "cell_ref"]
+__all__ = ["MODES", "ROLES", "ANSWER", "GIVEN", "COMPUTED", "BuildContext", "FormulaColumn",
+           "Sheet", "absolute", "cell_ref"]
 
 MODES = ("solution", "exercise")
 
@@ -46,6 +46,18 @@ ANSWER, GIVEN, COMPUTED = "answer", "given", "computed"
 ROLES = (ANSWER, GIVEN, COMPUTED)
 """What a registered cell is to a student: an answer to fill in, given data (the
 measured δ), or computed (a check or cross-reference that keeps its formula)."""
+
+
+@dataclass(frozen=True)
+class FormulaColumn:
+    """What the registered cells of one column of `Sheet.formula_rows` share: the
+    arguments of `Sheet.formula` but the index."""
+
+    quantity: str
+    name: str = ""
+    equation: str = ""
+    role: str = ANSWER
+    kind: str = "general"
 
 
 @lru_cache(maxsize=4096)  # the builders name the same ranges for every student
@@ -58,6 +70,14 @@ def absolute(ref: str) -> str:
     return f"{first}:${get_column_letter(high_col)}${high_row}"
 
 
+@lru_cache(maxsize=1024)  # the builders' arrays are at the same places for every student
+def _array_cells(ref: str) -> tuple[tuple[tuple[str, tuple[int, int]], ...], ...]:
+    """The cells of the range ``ref``, row by row: (address, (row, column)) of each."""
+    min_col, min_row, max_col, max_row = range_boundaries(ref)
+    return tuple(tuple((cell_ref(col, row), (row, col)) for col in range(min_col, max_col + 1))
+                 for row in range(min_row, max_row + 1))
+
+
 def cell_ref(col: int, row: int) -> str:
     """Column and row numbers (1-based) → 'B7'."""
     return f"{get_column_letter(col)}{row}"
@@ -66,8 +86,10 @@ def cell_ref(col: int, row: int) -> str:
 _FLOATS = (float, np.floating)
 
 
-def _quoted(title: str) -> str:
-    return "'" + title.replace("'", "''") + "'"
+@lru_cache(maxsize=4096)  # the builders define the same names for every student
+def _reference(title: str, ref: str) -> str:
+    """``ref`` on the sheet ``title`` as a defined name refers to it: 'X'!$B$7."""
+    return "'" + title.replace("'", "''") + "'!" + absolute(ref)
 
 
 @dataclass
@@ -86,19 +108,26 @@ class BuildContext:
     """Sheet key ('swing_24') → worksheet."""
     cached: dict[str, dict[str, object]] = field(default_factory=dict)
     """Sheet title → cell → the core's value of the formula written there."""
+    chart_points: dict[tuple, tuple] = field(default_factory=dict, repr=False)
+    """A chart series' points made in this build: (sheet title, column, first row, last
+    row) → (the values, their point cache) (`workbook.writing.sheets.charts`)."""
     _styles: dict = field(default_factory=dict, repr=False)
     """(named style, number format) → the cell style array, applied by copy (fast)."""
 
     def style(self, cell, style: str, number_format: str = "General") -> None:
         """Give ``cell`` a named style and a number format, reusing a cached style array."""
+        if type(cell) is CellRecord:
+            # What a named style does to an openpyxl cell: it resets the quote prefix.
+            cell._style = (style, number_format, False, ())  # noqa: SLF001
+            return
         key = (style, number_format)
         cached = self._styles.get(key)
         if cached is None:
             cell.style = style
             cell.number_format = number_format
             self._styles[key] = copy(cell._style)  # noqa: SLF001
-        else:  # a recording's style is a tuple, which needs no copy
-            cell._style = cached if type(cached) is tuple else copy(cached)  # noqa: SLF001
+        else:
+            cell._style = copy(cached)  # noqa: SLF001
 
     @property
     def exercise(self) -> bool:
@@ -131,7 +160,7 @@ class BuildContext:
             self.ledger.declare_given(name)
         if name in self.names:
             raise ValueError(f"defined name {name!r} is defined twice")
-        text = f"{_quoted(ws.title)}!{absolute(ref)}"
+        text = _reference(ws.title, ref)
         if isinstance(self.workbook, RecordingWorkbook):
             self.workbook.record_name(name, text)  # no openpyxl object needed: it is logged
         else:
@@ -148,7 +177,7 @@ class Sheet:
         self.ws = ws
         self._cell = ws.cell  # a builder asks for thousands of cells
         self._records = ws.cells if isinstance(ws, RecordingWorksheet) else None
-        self._looks = ctx._styles  # noqa: SLF001
+        self._cached: dict[str, object] | None = None
 
     @property
     def title(self) -> str:
@@ -161,26 +190,25 @@ class Sheet:
     # -- plain cells -------------------------------------------------------------------
     def _recorded(self, key: tuple[int, int], value: object, data_type: str, style: str,
                   number_format: str, quote: bool = False) -> CellRecord | None:
-        """On a recording, the new cell at ``key`` holding ``value`` in a look the build
-        has already given a cell with nothing else set: what the general path (a cell,
-        its value, `BuildContext.style`) makes, made at once.  None otherwise."""
+        """On a recording, the new cell at ``key`` holding ``value``: what the general
+        path (a cell, its value, `BuildContext.style`) makes, made at once.  None
+        otherwise."""
         records = self._records
         if records is None or key in records:
-            return None
-        look = self._looks.get((style, number_format))
-        if look is None or look[2] or look[3]:  # unknown, or with a quote prefix or more
             return None
         record = records[key] = CellRecord(value, data_type, style, number_format, quote)
         return record
 
     def text(self, ref: str, text: str, style: str | None = None):
-        key = cell_coordinates(ref)
-        if style and self._records is not None:
+        return self._text(cell_coordinates(ref), text, style)
+
+    def _text(self, key: tuple[int, int], text: str, style: str | None):
+        records = self._records
+        if style and records is not None and key not in records:  # `_recorded`, inline
             value, quote = text_cell(text)
-            record = self._recorded(key, value, "n" if value is None else "s", style,
-                                    "General", quote)
-            if record is not None:
-                return record
+            record = records[key] = CellRecord(value, "n" if value is None else "s", style,
+                                               "General", quote)
+            return record
         cell = write_text(self._cell(*key), text)
         if style:
             quote = cell.quotePrefix
@@ -190,12 +218,21 @@ class Sheet:
         return cell
 
     def label(self, ref: str, key: str, style: str | None = styles.LABEL, **values: object):
-        return self.text(ref, self.ctx.t(key, **values), style)
+        return self.text(ref, label(key, self.ctx.lang, **values), style)
 
     def value(self, ref: str, value: float | int, style: str = styles.INPUT, kind: str = "general"):
-        key = cell_coordinates(ref)
-        value = float(value) if isinstance(value, _FLOATS) else value
-        number_format = styles.FORMATS[kind]
+        return self._value(cell_coordinates(ref), value, style, styles.FORMATS[kind])
+
+    def values(self, refs: Sequence[str], values: Sequence[float | int], style: str = styles.INPUT,
+               kind: str = "general") -> None:
+        """`value` at each of ``refs``."""
+        number_format, put = styles.FORMATS[kind], self._value
+        for ref, value in zip(refs, values, strict=True):
+            put(cell_coordinates(ref), value, style, number_format)
+
+    def _value(self, key: tuple[int, int], value: float | int, style: str, number_format: str):
+        if type(value) is not float and isinstance(value, _FLOATS):
+            value = float(value)
         record = self._recorded(key, value, data_type_of(value), style, number_format)
         if record is not None:
             return record
@@ -229,48 +266,84 @@ class Sheet:
         """
         ctx = self.ctx
         title = self.ws.title
-        entry = self._entry(ref, name, index, formula, expected, quantity, equation, role, title)
+        _check(title, ref, role, quantity)
+        if type(expected) is not float:
+            expected = _plain(expected)
+        entry = LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
+                            role == ANSWER)
         ctx.ledger.add(entry)
         if role == GIVEN and name:
             ctx.ledger.declare_given(name)
-        key = cell_coordinates(ref)
-        exercise = ctx.mode == "exercise"
-        blank = exercise and role == ANSWER
-        if blank:
-            value, style = None, styles.ANSWER
-        elif exercise and role == GIVEN:
-            value, style = entry.expected, styles.GIVEN
-        else:
-            value = formula
-            self.cache(ref, entry.expected)
-            style = styles.GIVEN if role == GIVEN else styles.FORMULA
-        number_format = styles.FORMATS[kind]
-        if self._recorded(key, value, data_type_of(value), style, number_format) is None:
-            cell = self._cell(*key)
-            if not blank:
-                cell.value = value
-            ctx.style(cell, style, number_format)
+        self._registered(cell_coordinates(ref), ref, formula, expected,
+                         *_written(ctx.mode, role, kind))
         return entry
 
-    def _entry(self, ref: str, name: str, index: int, formula: str, expected,
-               quantity: str, equation: str, role: str, title: str) -> LedgerEntry:
-        """The ledger entry of one cell (on the sheet ``title``), its role and quantity
-        checked."""
-        if role not in ROLES:
-            raise ValueError(f"{title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
-        if quantity not in QUANTITIES:
-            quantity_named(quantity)  # raises, naming the closed set
-        if type(expected) is not float:
-            expected = _plain(expected)
-        return LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
-                           role == ANSWER)
+    def formula_rows(self, columns: Sequence[FormulaColumn],
+                     cells: Sequence[Sequence[tuple[str, str]]], values: Sequence[Sequence],
+                     first_index: int = 0) -> None:
+        """Row by row, `formula` for every (ref, formula) of ``cells[i]``, under
+        ``columns[c]`` with the expected value ``values[c][i]`` and the index
+        ``first_index + i``: the same cells and ledger entries, for less work per cell."""
+        ctx = self.ctx
+        title = self.ws.title
+        if not cells:
+            return
+        plans = []
+        for column, (ref, _) in zip(columns, cells[0], strict=True):
+            _check(title, ref, column.role, column.quantity)
+            if column.role == GIVEN and column.name:
+                ctx.ledger.declare_given(column.name)
+            plans.append((column.name, column.quantity, column.equation, column.role == ANSWER,
+                          _written(ctx.mode, column.role, column.kind)))
+        add, records = ctx.ledger.add, self._records
+        cached = self._cache_dict() if any(plan[4][0] == _FORMULA for plan in plans) else None
+        for index, (row, row_values) in enumerate(
+                zip(cells, zip(*values, strict=True), strict=True), start=first_index):
+            for (ref, formula), expected, (name, quantity, equation, answer, written) in zip(
+                    row, row_values, plans, strict=True):
+                if type(expected) is not float:
+                    expected = _plain(expected)
+                add(LedgerEntry(title, ref, name, index, formula, expected, quantity, equation,
+                                answer))
+                shown, style, number_format = written
+                value = _shown_value(shown, formula, expected)
+                if shown == _FORMULA:
+                    cached[ref] = expected
+                key = cell_coordinates(ref)
+                if records is not None and key not in records:  # `_recorded`, inline
+                    records[key] = CellRecord(value, data_type_of(value), style, number_format)
+                else:
+                    self._unrecorded(key, value, shown, style, number_format)
+
+    def _registered(self, key: tuple[int, int], ref: str, formula: str, expected: float | str,
+                    shown: int, style: str, number_format: str) -> None:
+        """The cell of a registered formula, as `_written` shows it."""
+        value = _shown_value(shown, formula, expected)
+        if shown == _FORMULA:
+            self._cache_dict()[ref] = expected
+        records = self._records
+        if records is not None and key not in records:  # `_recorded`, inline
+            records[key] = CellRecord(value, data_type_of(value), style, number_format)
+        else:
+            self._unrecorded(key, value, shown, style, number_format)
+
+    def _unrecorded(self, key: tuple[int, int], value: object, shown: int, style: str,
+                    number_format: str) -> None:
+        """The general path of `_registered`: a cell, its value, `BuildContext.style`."""
+        cell = self._cell(*key)
+        if shown != _BLANK:
+            cell.value = value
+        self.ctx.style(cell, style, number_format)
 
     def cache(self, ref: str, value: object) -> None:
         """Record ``value`` as the cached value of the formula at ``ref``."""
-        cached = self.ctx.cached.get(self.title)
-        if cached is None:  # no throw-away dict per call, as setdefault would make
-            cached = self.ctx.cached[self.title] = {}
-        cached[ref] = value
+        self._cache_dict()[ref] = value
+
+    def _cache_dict(self) -> dict[str, object]:
+        cached = self._cached
+        if cached is None:
+            cached = self._cached = self.ctx.cached.setdefault(self.ws.title, {})
+        return cached
 
     def array(self, ref: str, formula: str, expected, *, quantity: str, equation: str = "",
               name: str = "", role: str = ANSWER, kind: str = "general",
@@ -285,29 +358,31 @@ class Sheet:
         if role == GIVEN:
             raise ValueError(f"{self.title}!{ref}: an array formula is an answer or computed, "
                              "not given data")
-        min_col, min_row, max_col, max_row = range_boundaries(ref)
-        rows, cols = max_row - min_row + 1, max_col - min_col + 1
-        values = np.asarray(expected, dtype=float).reshape(rows, cols)
-        entries = []
         ctx, title = self.ctx, self.title
+        _check(title, ref, role, quantity)
+        cells = _array_cells(ref)
+        values = np.asarray(expected, dtype=float).reshape(len(cells), len(cells[0])).tolist()
         written = not (ctx.exercise and role == ANSWER)
         style = styles.FORMULA if written else styles.ANSWER
         number_format = styles.FORMATS[kind]
-        for r, row_values in enumerate(values.tolist()):
-            row = min_row + r
-            for c, value in enumerate(row_values):
-                column = min_col + c
-                address = cell_ref(column, row)
-                entry = self._entry(address, name, first_index + r * cols + c, formula,
-                                    value, quantity, equation, role, title)
-                ctx.ledger.add(entry)
+        entries = []
+        add, recorded = ctx.ledger.add, self._recorded
+        cached = self._cache_dict() if written else None
+        answer = role == ANSWER
+        index = first_index
+        for row_cells, row_values in zip(cells, values, strict=True):
+            for (address, key), value in zip(row_cells, row_values, strict=True):
+                entry = LedgerEntry(title, address, name, index, formula, value, quantity,
+                                    equation, answer)
+                add(entry)
                 entries.append(entry)
+                index += 1
                 if written:
-                    self.cache(address, entry.expected)
-                if self._recorded((row, column), None, "n", style, number_format) is None:
-                    ctx.style(self._cell(row, column), style, number_format)
+                    cached[address] = value
+                if recorded(key, None, "n", style, number_format) is None:
+                    ctx.style(self._cell(*key), style, number_format)
         if written:
-            self.ws[cell_ref(min_col, min_row)] = ArrayFormula(ref, formula)
+            self._cell(*cells[0][0][1]).value = ArrayFormula(ref, formula)
         return entries
 
     def named_rows(self, row: int, rows: Sequence[tuple], columns: str = "ABEF") -> int:
@@ -338,11 +413,15 @@ class Sheet:
             self.ws.merged_cells.add(CellRange(ref))
 
     def header(self, row: int, first_col: int, labels: Sequence[str]) -> None:
-        for offset, text in enumerate(labels):
-            self.text(cell_ref(first_col + offset, row), text, styles.HEADER)
+        for col, text in enumerate(labels, start=first_col):
+            self._text((row, col), text, styles.HEADER)
 
     def widths(self, widths: Mapping[str, float]) -> None:
         self._setup(_set_widths, tuple(widths.items()))
+
+    def height(self, row: int, points: float) -> None:
+        """The height of row ``row`` [pt]."""
+        self._setup(_set_height, row, float(points))
 
     def page(self, print_area: str, *, landscape: bool = True, freeze: str | None = None,
              fit_height: int = 0) -> None:
@@ -361,6 +440,10 @@ def _set_widths(ws: Worksheet, widths: tuple[tuple[str, float], ...]) -> None:
         ws.column_dimensions[column].width = width
 
 
+def _set_height(ws: Worksheet, row: int, points: float) -> None:
+    ws.row_dimensions[row].height = points
+
+
 def _set_page(ws: Worksheet, print_area: str, landscape: bool, freeze: str | None,
               fit_height: int) -> None:
     ws.print_area = print_area
@@ -376,6 +459,35 @@ def _set_page(ws: Worksheet, print_area: str, landscape: bool, freeze: str | Non
     if freeze:
         ws.freeze_panes = freeze
         ws.print_title_rows = f"1:{int(''.join(ch for ch in freeze if ch.isdigit())) - 1}"
+
+
+def _check(title: str, ref: str, role: str, quantity: str) -> None:
+    """Refuse a registered cell's unknown role or quantity."""
+    if role not in ROLES:
+        raise ValueError(f"{title}!{ref}: role {role!r} is none of {', '.join(ROLES)}")
+    if quantity not in QUANTITIES:
+        quantity_named(quantity)  # raises, naming the closed set
+
+
+_BLANK, _EXPECTED, _FORMULA = range(3)
+
+
+@lru_cache(maxsize=len(MODES) * len(ROLES) * len(styles.FORMATS))
+def _written(mode: str, role: str, kind: str) -> tuple[int, str, str]:
+    """What a registered cell of ``role`` shows in ``mode`` (`Sheet.formula`): nothing
+    (an exercise's answer), its expected value (an exercise's given data) or its formula;
+    its style and number format."""
+    exercise = mode == "exercise"
+    if exercise and role == ANSWER:
+        return _BLANK, styles.ANSWER, styles.FORMATS[kind]
+    if exercise and role == GIVEN:
+        return _EXPECTED, styles.GIVEN, styles.FORMATS[kind]
+    return _FORMULA, styles.GIVEN if role == GIVEN else styles.FORMULA, styles.FORMATS[kind]
+
+
+def _shown_value(shown: int, formula: str, expected: float | str) -> object:
+    """What a registered cell holds (`_written`)."""
+    return formula if shown == _FORMULA else expected if shown == _EXPECTED else None
 
 
 def _plain(value: float | str | np.floating) -> float | str:

@@ -12,7 +12,9 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from functools import cache
+from operator import is_
 
+import numpy as np
 from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import NumData
 from openpyxl.chart.shapes import GraphicalProperties
@@ -63,7 +65,7 @@ def _chart(title: str, x_title: str, y_title: str, width: float, height: float) 
 
 def _deviation_axis(delta) -> tuple[int, int]:
     """Whole-degree bounds of the δ axis: the data with a margin above and below."""
-    low, high = float(min(delta)), float(max(delta))
+    low, high = float(np.min(delta)), float(np.max(delta))
     span = max(high - low, 1.0)
     return math.floor(low - 0.1 * span), math.ceil(high + 0.1 * span)
 
@@ -150,11 +152,23 @@ def _points(ctx: BuildContext, ws, col: int, first: int, last: int) -> NumData |
     points = _values(ctx, ws, col, first, last)
     if points is not None:
         if isinstance(ws, RecordingWorksheet) and all(map(math.isfinite, points)):
-            points = PendingPoints(points)
+            points = _pending(ctx, (ws.title, col, first, last), points)
         else:
             points = number_points(points)
     if _TRACES:
         _TRACES[-1].append(((ws.title, col, first, last), points))
+    return points
+
+
+def _pending(ctx: BuildContext, source: tuple, values: list[float]) -> PendingPoints:
+    """The `PendingPoints` of ``values`` read from ``source`` (sheet, column, rows): those
+    of an earlier series of this build over the same cells when they read the very same
+    number objects (a swing's ψ is in three charts)."""
+    made = ctx.chart_points.get(source)
+    if made is not None and len(made[0]) == len(values) and all(map(is_, made[0], values)):
+        return made[1]
+    points = PendingPoints(values)
+    ctx.chart_points[source] = (values, points)
     return points
 
 

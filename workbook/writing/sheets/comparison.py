@@ -27,7 +27,7 @@ def build_comparison(ctx: BuildContext) -> None:
     headers = [ctx.t("compare.quantity"), ctx.t("metric.equation")]
     headers += [ctx.t("compare.swing", n=n) for n in swings]
     sh.header(4, 1, headers)
-    sh.ws.row_dimensions[4].height = 30
+    sh.height(4, 30)
     row = 5
     sh.label(f"A{row}", "compare.points")
     sh.text(f"B{row}", "", styles.EQUATION)
@@ -52,18 +52,19 @@ def build_comparison(ctx: BuildContext) -> None:
     sh.label(f"A{row}", "coef.title", styles.HEADER)
     sh.merge(f"A{row}:{cell_ref(2 + len(swings), row)}")
     row += 1
+    coefficients = {n: result.compensation.coefficients_x6_first().tolist()
+                    for n, result in swings.items()}
     for k in range(7):
         sh.text(f"A{row}", POWERS[k], styles.LABEL)
         sh.text(f"B{row}", ctx.eq("6.8"), styles.EQUATION)
-        for j, (n, result) in enumerate(swings.items()):
-            sh.formula(cell_ref(3 + j, row), f"=INDEX(coef_{n},{k + 1})",
-                       result.compensation.coefficients_x6_first()[k], quantity="coefficient",
-                       equation="6.8", role="computed", kind="coef")
+        for j, n in enumerate(swings):
+            sh.formula(cell_ref(3 + j, row), f"=INDEX(coef_{n},{k + 1})", coefficients[n][k],
+                       quantity="coefficient", equation="6.8", role="computed", kind="coef")
         row += 1
     row += 1
     sh.label(f"A{row}", "compare.lesson", styles.NOTE)
     sh.merge(f"A{row}:{cell_ref(2 + len(swings), row)}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     row += 2
     layouts = {n: (ctx.sheets[f"swing_{n}"], SwingLayout(len(result.swing.psi_deg)))
                for n, result in swings.items()}

@@ -38,7 +38,8 @@ class Parameter:
     def value_in(self, scenario) -> float | int:
         """This parameter's value in ``scenario`` (a `compass.scenario.Scenario`)."""
         if self.section == "deviation":
-            return scenario.pi if self.key == "pi" else scenario.coefficients.as_dict()[self.key]
+            return scenario.pi if self.key == "pi" else float(getattr(scenario.coefficients,
+                                                                      self.key))
         value = getattr(getattr(scenario, self.section), self.key)
         return value if self.axis is None else value[self.axis]
 
@@ -180,6 +181,6 @@ def build_parameters(ctx: BuildContext) -> None:
     row += 2
     sh.label(f"A{row}", "param.footer_exercise" if ctx.exercise else "param.footer", styles.NOTE)
     sh.merge(f"A{row}:E{row + 2}")
-    ws.row_dimensions[row].height = 30
+    sh.height(row, 30)
     sh.widths({"A": 46, "B": 16, "C": 15, "D": 16, "E": 44})
     sh.page(f"A1:E{row + 2}", landscape=False, freeze="A5")
