@@ -20,7 +20,9 @@
 5. with ``--large M``: a class of M students generated, and its M exercises as handed
    out verified (``verify_submissions``, untouched: every answer empty), beside the N
    exercises of the first class verified the same way: each at most M/N times the
-   class of N (± 10 %), and the peak memory.
+   class of N (± 10 %); the class of M, and one of N for comparison, are generated in
+   a process of their own, whose peak memory (with its workers') is printed: flat with
+   the class size.
 Targets: generation and verification each at most 10 s for 300 students, generation at
 most 0.3 times bare openpyxl writing the same cells, verification at most 0.3 times bare
 openpyxl's read-only load of the same files.  The CPU time of one
@@ -117,29 +119,55 @@ def _verify_untouched(paths: list[Path], key, workers: int | None) -> float:
     return elapsed
 
 
+_CLASS_IN_A_PROCESS = """
+import json, resource, sys, time
+sys.path.insert(0, sys.argv[1])
+from workbook.classwork.classroom import make_class
+roster, template, out, workers = sys.argv[2:6]
+start = time.perf_counter()
+make_class(roster, template, out, seed=1, quiet=True, workers=int(workers) if workers else None)
+seconds = time.perf_counter() - start
+peak = max(resource.getrusage(who).ru_maxrss for who in
+           (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)) / 1024
+print(json.dumps([seconds, peak]))
+"""
+
+
+def _class_in_a_process(tmp: Path, m: int, workers: int | None, folder: str) -> tuple:
+    """``make_class`` for ``m`` students in a fresh process: (seconds, the peak memory of
+    that process or of any of its workers, MB), which no earlier work of this one inflates."""
+    import json
+    import subprocess
+
+    roster = write_roster(tmp / f"roster-{folder}.csv", m)
+    run = subprocess.run([sys.executable, "-c", _CLASS_IN_A_PROCESS, str(ROOT), str(roster),
+                          str(TEMPLATE), str(tmp / folder), str(workers or "")],
+                         check=True, capture_output=True, text=True)
+    return tuple(json.loads(run.stdout.strip().splitlines()[-1]))
+
+
 def _scale(tmp: Path, m: int, n: int, small, small_key, workers: int | None) -> tuple:
     """A class of ``m`` generated and its untouched exercises verified, beside the
     untouched exercises of the class of ``n`` (``small``) verified the same way:
-    (generation s, its peak MB, verification of m s, verification of n s)."""
-    roster = write_roster(tmp / "roster-large.csv", m)
-    start = time.perf_counter()
-    large = make_class(roster, TEMPLATE, tmp / "class-large", seed=1, quiet=True,
-                       workers=workers)
-    t_generate = time.perf_counter() - start
-    peak = _peak_mb()
+    (generation s, its peak MB, the class of n's peak MB generated the same way,
+    verification of m s, verification of n s, the key's MB held and at its peak)."""
+    _, peak_small = _class_in_a_process(tmp, n, workers, "class-small")
+    t_generate, peak = _class_in_a_process(tmp, m, workers, "class-large")
+    large = tmp / "class-large"
     small_paths = [member.path for member in small.members]
     t_small = _verify_untouched(small_paths, small_key, workers)
     tracemalloc.start()
-    large_key = load_key(large.manifest)
+    large_key = load_key(large / "manifest.json")
     held, key_peak = (size / 2**20 for size in tracemalloc.get_traced_memory())
     tracemalloc.stop()
-    t_large = _verify_untouched([member.path for member in large.members], large_key, workers)
+    large_paths = sorted(p for p in large.glob("*.xlsx") if p.name != "answer-key.xlsx")
+    t_large = _verify_untouched(large_paths, large_key, workers)
     t_small = min(t_small, _verify_untouched(small_paths, small_key, workers))
-    return t_generate, peak, t_large, t_small, held, key_peak
+    return t_generate, peak, peak_small, t_large, t_small, held, key_peak
 
 
-def _print_scale(m: int, n: int, t_generate: float, peak: float, t_verify: float,
-                 t_verify_small: float, key_held: float, key_peak: float,
+def _print_scale(m: int, n: int, t_generate: float, peak: float, peak_small: float,
+                 t_verify: float, t_verify_small: float, key_held: float, key_peak: float,
                  t_class_small: float) -> None:
     target = m / n
 
@@ -149,7 +177,8 @@ def _print_scale(m: int, n: int, t_generate: float, peak: float, t_verify: float
     generate, verify = t_generate / t_class_small, t_verify / t_verify_small
     print(f"class of {m}: generate {t_generate:6.2f} s = {generate:.2f}× the class of {n} "
           f"(target ≤ {target:.0f}× ± {SCALE_TOLERANCE:.0%}: {verdict(generate)})   "
-          f"peak memory {peak:.0f} MB")
+          f"peak memory {peak:.0f} MB (the class of {n}, in a process of its own: "
+          f"{peak_small:.0f} MB)")
     print(f"  verify its {m} untouched exercises {t_verify:6.2f} s = {verify:.2f}× the "
           f"{n} of the first class ({t_verify_small:.2f} s): {verdict(verify)}")
     print(f"  its key loaded (load_key): {key_held:.0f} MB held, {key_peak:.0f} MB at the peak")
