@@ -26,7 +26,7 @@
 Targets: generation and verification each at most 10 s for 300 students, generation at
 most 0.3 times bare openpyxl writing the same cells, verification at most 0.3 times bare
 openpyxl's read-only load of the same files.  The CPU time of one
-process (the less of two runs, with and without follow-through alternately) is printed
+process (the least of three runs, with and without follow-through alternately) is printed
 beside the wall times (per submission, and as a ratio to the read-only load's): on a
 machine shared with other work it is the figure that carries.
 """
@@ -127,8 +127,11 @@ roster, template, out, workers = sys.argv[2:6]
 start = time.perf_counter()
 make_class(roster, template, out, seed=1, quiet=True, workers=int(workers) if workers else None)
 seconds = time.perf_counter() - start
-peak = max(resource.getrusage(who).ru_maxrss for who in
-           (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)) / 1024
+# This process's own peak from /proc (ru_maxrss would start from the peak of the process
+# that started it), its workers' from their rusage.
+status = open("/proc/self/status").read()
+own = int(status.split("VmHWM:")[1].split()[0])
+peak = max(own, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss) / 1024
 print(json.dumps([seconds, peak]))
 """
 
@@ -243,9 +246,9 @@ def main(argv: list[str] | None = None) -> int:
             reports = verify_submissions(paths, key, quiet=True)
             t_verify = min(t_verify, time.perf_counter() - start)
         # the same, in this one process, by its CPU time: what the other processes on a
-        # shared machine change least; alternately too, the less of two runs of each
+        # shared machine change least; alternately too, the least of three runs of each
         cpu = {False: float("inf"), True: float("inf")}
-        for _ in range(2):
+        for _ in range(3):
             for flag in (False, True):
                 verify_module.FOLLOW_THROUGH = flag
                 start = time.process_time()
