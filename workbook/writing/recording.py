@@ -132,6 +132,19 @@ def _data_type(value: object) -> str:
     return "?"
 
 
+def _look_field(position: int, name: str) -> property:
+    """One field of a record's look (`CellRecord`), read and set in that tuple."""
+
+    def get(record: CellRecord) -> object:
+        return record._look[position]  # noqa: SLF001
+
+    def put(record: CellRecord, value: object) -> None:
+        look = record._look  # noqa: SLF001
+        record._look = (*look[:position], value, *look[position + 1:])  # noqa: SLF001
+
+    return property(get, put, doc=f"The cell's {name}, kept in its look.")
+
+
 def _other_attribute(name: str) -> property:
     """A cell attribute a record keeps in its ``_extras`` once set; until then it reads
     as a real cell in the record's named style and number format reads it."""
@@ -179,40 +192,10 @@ class CellRecord:
         self._value = value
         self._look = (data_type_of(value), *self._look[1:])
 
-    @property
-    def data_type(self) -> str:
-        return self._look[0]
-
-    @data_type.setter
-    def data_type(self, data_type: str) -> None:
-        self._look = (data_type, *self._look[1:])
-
-    @property
-    def style(self) -> str:
-        return self._look[1]
-
-    @style.setter
-    def style(self, style: str) -> None:
-        look = self._look
-        self._look = (look[0], style, *look[2:])
-
-    @property
-    def number_format(self) -> str:
-        return self._look[2]
-
-    @number_format.setter
-    def number_format(self, number_format: str) -> None:
-        look = self._look
-        self._look = (*look[:2], number_format, *look[3:])
-
-    @property
-    def quotePrefix(self) -> bool:
-        return self._look[3]
-
-    @quotePrefix.setter
-    def quotePrefix(self, quote: bool) -> None:
-        look = self._look
-        self._look = (*look[:3], quote, *look[4:])
+    data_type = _look_field(0, "data_type")
+    style = _look_field(1, "style")
+    number_format = _look_field(2, "number_format")
+    quotePrefix = _look_field(3, "quotePrefix")
 
     @property
     def _style(self) -> tuple:
