@@ -10,9 +10,9 @@ replaced.
 On Linux, content written as bytes (`atomic_write_bytes`, `AtomicFile`) goes to an
 unnamed file in the destination folder instead (``O_TMPFILE``), linked in under its name
 when complete: a process killed at any moment, even by ``kill -9``, leaves nothing
-behind.  Where the system or the file system has no unnamed files, `atomic_write_bytes`
-takes the named temporary file and `AtomicFile` holds its content in memory until
-`AtomicFile.publish`.
+behind.  Where the system or the file system has no unnamed files, `AtomicFile` holds
+its content in memory until `AtomicFile.publish` writes it through the named temporary
+file.
 """
 
 from __future__ import annotations
@@ -171,9 +171,7 @@ def _rename_no_clobber(tmp: Path, path: Path) -> None:
 
 def atomic_write_bytes(path: str | Path, data: bytes, *, force: bool = False) -> Path:
     """Write ``data`` to ``path`` atomically; return ``path``."""
-    out = AtomicFile(path, force=force, memory=False)
-    if out.file is None:
-        return _write_named(out.path, data, force=force)
+    out = AtomicFile(path, force=force)
     out.write(data)
     return out.publish()
 
@@ -204,9 +202,8 @@ class AtomicFile:
     `write` the content, then `publish` (or `discard`).  On Linux it goes to an unnamed
     file in ``path``'s folder (`unnamed_file`) that `publish` links in under its name: a
     process killed before that leaves nothing, and the content is not held in memory.
-    Elsewhere it is held in memory (``memory=False``: `file` is None, for a caller that
-    writes another way) and written by `atomic_write_bytes` at `publish`.  An existing
-    ``path`` is refused at once unless ``force``.
+    Elsewhere it is held in memory and written through `atomic_write` at `publish`.  An
+    existing ``path`` is refused at once unless ``force``.
 
     Raises
     ------
@@ -217,14 +214,13 @@ class AtomicFile:
         nothing is left behind.
     """
 
-    def __init__(self, path: str | Path, *, force: bool = False, memory: bool = True) -> None:
+    def __init__(self, path: str | Path, *, force: bool = False) -> None:
         self.path = Path(path)
         self.force = force
         check_output_free(self.path, force=force)
-        self.file = unnamed_file(self.path.parent)
-        self._unnamed = self.file is not None
-        if self.file is None and memory:
-            self.file = io.BytesIO()
+        unnamed = unnamed_file(self.path.parent)
+        self._unnamed = unnamed is not None
+        self.file = unnamed if unnamed is not None else io.BytesIO()
 
     def write(self, data) -> None:
         try:
@@ -256,8 +252,7 @@ class AtomicFile:
 
     def discard(self) -> None:
         """Drop the content; nothing is written."""
-        if self.file is not None:
-            self.file.close()
+        self.file.close()
 
 
 def _link(fd: int, path: Path, *, force: bool) -> None:
