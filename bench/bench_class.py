@@ -35,7 +35,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import shutil
 import sys
 import tempfile
@@ -47,7 +46,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from reference import bare_write, write_roster  # noqa: E402
+from reference import bare_write, peak_mb, write_roster  # noqa: E402
 
 from workbook.classwork.classkey import load_key  # noqa: E402
 from workbook.classwork.classroom import make_class  # noqa: E402
@@ -102,13 +101,6 @@ def _fill(member, expected: dict, schema: list, target: Path, order_5: bool = Fa
         for cell, value in zip(item["cells"], expected[item["name"]], strict=True):
             ws[cell] = value
     wb.save(target)
-
-
-def _peak_mb() -> float:
-    """The peak resident memory of this process or of any of its finished workers."""
-    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return max(own, children) / 1024  # kB on Linux
 
 
 def _verify_untouched(paths: list[Path], key, workers: int | None) -> float:
@@ -206,7 +198,7 @@ def main(argv: list[str] | None = None) -> int:
         result = make_class(roster, TEMPLATE, tmp / "class", seed=1, quiet=True,
                             workers=args.workers)
         t_class = time.perf_counter() - start
-        peak = _peak_mb()
+        peak = peak_mb()
         bare_dir = tmp / "bare"
         bare_dir.mkdir()
         t_bare_write = bare_write(result.members[0].path, bare_dir, n)

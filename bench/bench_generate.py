@@ -44,7 +44,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from reference import bare_write, write_roster  # noqa: E402
+from reference import bare_write, peak_mb, write_roster  # noqa: E402
 
 import workbook  # noqa: E402, F401  (first: it chooses openpyxl's XML writer, see workbook/__init__.py)
 from compass.variants import draw_variant, load_class_template  # noqa: E402
@@ -57,12 +57,6 @@ from workbook.writing.stamp import ExerciseStamp  # noqa: E402
 
 TEMPLATE = ROOT / "templates" / "class-exercise.toml"
 TARGET_RATIO = 0.3
-
-
-def _peak_mb() -> float:
-    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return max(own, children) / 1024  # kB on Linux
 
 
 def _cpu_seconds() -> float:
@@ -162,7 +156,7 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="bench-generate-") as scratch:
         tmp = Path(scratch)
         t_class = _class(tmp, n, args.workers)
-        peak = _peak_mb()
+        peak = peak_mb()
         bare_dir = tmp / "bare"
         bare_dir.mkdir()
         first = sorted((tmp / f"class-{n}").glob("1000-*.xlsx"))[0]
@@ -177,7 +171,7 @@ def main(argv: list[str] | None = None) -> int:
         (tmp / "key").mkdir()
         key_cpu = _key_cpu_per_student(tmp / f"class-{n}" / "manifest.json", tmp / "key")
         t_large = _class(tmp, args.large, args.workers) if args.large else None
-        peak_large = _peak_mb() if args.large else None
+        peak_large = peak_mb() if args.large else None
         key_memory = _key_memory(tmp / f"class-{args.large}" / "manifest.json") \
             if args.large else None
     ratio = t_class / t_bare

@@ -1,12 +1,14 @@
-"""What the class benchmarks share: a roster of n students and bare openpyxl writing the
-same cells as an exercise, the reference their targets are stated against."""
+"""What the class benchmarks share: a roster of n students, bare openpyxl writing the
+same cells as an exercise (the reference their targets are stated against), and the
+peak memory of a run."""
 
 from __future__ import annotations
 
+import resource
 import time
 from pathlib import Path
 
-__all__ = ["write_roster", "bare_write"]
+__all__ = ["write_roster", "bare_write", "peak_mb"]
 
 
 def write_roster(path: Path, n: int) -> Path:
@@ -34,3 +36,10 @@ def bare_write(source: Path, out_dir: Path, n: int) -> float:
                 ws[coordinate] = value
         out.save(out_dir / f"bare-{i}.xlsx")
     return time.perf_counter() - start
+
+
+def peak_mb() -> float:
+    """The peak resident memory of this process or of any of its finished workers, MB."""
+    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return max(own, children) / 1024  # kB on Linux
