@@ -10,7 +10,7 @@ and writes::
     DIR/manifest.json      everything ``verify --key`` needs
 
 Nothing is overwritten without ``force`` (every output is checked before any work),
-and every file is written to a temporary name and renamed, so a crash leaves no
+and every file appears whole or not at all (`workbook.atomic`), so a crash leaves no
 half-written file.  The manifest records the SHA-256 of every exercise as written, so
 that ``force`` over an earlier class (same class seed only) replaces the files that
 class run wrote and are unchanged, and refuses, before any work, to touch any other
