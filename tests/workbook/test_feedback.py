@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import csv
 import re
-from dataclasses import replace
 
 import openpyxl
 import pytest
@@ -201,7 +200,7 @@ def test_a_block_that_reports_points_and_a_new_status_slots_in():
     assert _block_line(blocks[0], "en") == ("  consistent y_12 (Swing 12!E5:E7, 3 cells): "
                                             "3 consistent (consistent with your own values) "
                                             "— 6/6 points")
-    blocks[0].cells = [replace(c, upstream=("coef_12",)) for c in blocks[0].cells]
+    blocks[0].cells = [c._replace(upstream=("coef_12",)) for c in blocks[0].cells]
     assert _block_line(blocks[0], "cs") == ("  konzistentní y_12 (Swing 12!E5:E7, 3 buňky): "
                                             "3 konzistentní (shodné s vašimi koeficienty) "
                                             "— 6/6 bodů")

@@ -119,11 +119,16 @@ class KeyPlan:
 
 
 _PLANS: dict[tuple, KeyPlan] = {}
+_PLANS_OF_SHARED: dict[int, tuple[Sequence[Any], KeyPlan]] = {}
 
 
 def plan_of(expectations: Sequence[Any]) -> KeyPlan:
     """The `KeyPlan` of these expectations, made once for every student of a class (their
-    values differ, their cells and formulas do not)."""
+    values differ, their cells and formulas do not): found by the identity of the answer
+    cells a class key shares, else by what the plan is made of."""
+    shared = _PLANS_OF_SHARED.get(id(expectations))
+    if shared is not None and shared[0] is expectations:
+        return shared[1]
     signature = tuple((e.sheet, e.cell, e.name, e.index, e.formula, e.quantity, e.equation,
                        isinstance(e.value, str)) for e in expectations)
     plan = _PLANS.get(signature)
@@ -131,6 +136,9 @@ def plan_of(expectations: Sequence[Any]) -> KeyPlan:
         if len(_PLANS) >= 8:
             _PLANS.clear()
         plan = _PLANS[signature] = KeyPlan(expectations)
+    if len(_PLANS_OF_SHARED) >= 8:
+        _PLANS_OF_SHARED.clear()
+    _PLANS_OF_SHARED[id(expectations)] = (expectations, plan)  # held: its id stays its own
     return plan
 
 
@@ -283,8 +291,10 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
                    lang: str = "en") -> list[Any]:
     """``results`` (`workbook.classwork.report.CellResult`, one per expectation of
     `workbook.classwork.grading.Expectation`) with every wrong cell that is consistent with the
-    student's own inputs turned 'consistent', its reason saying with what.  Expectations
-    without a formula or key cell (a key of an older version) are left as they are."""
+    student's own inputs turned 'consistent', its reason saying with what.  The
+    expectations say where each answer lies and its key formula; the expected values are
+    the results' own.  Expectations without a formula or key cell (a key of an older
+    version) are left as they are."""
     wrong_cells = [i for i, r in enumerate(results) if r.status == "wrong"
                    and not isinstance(r.found, bool) and isinstance(r.found, int | float)
                    and expectations[i].formula and expectations[i].cell]
@@ -293,11 +303,12 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
     plan = plan_of(expectations)
     found: dict[Cell, Any] = {}
     differs: set[Cell] = set()
-    for e, r, cell in zip(expectations, results, plan.cells, strict=True):
+    for r, cell in zip(results, plan.cells, strict=True):
         if cell is None:
             continue
         found[cell] = r.found
-        if r.status != "right" or (r.found != e.value and not values_agree(r.found, e.value)):
+        if r.status != "right" or (r.found != r.expected
+                                   and not values_agree(r.found, r.expected)):
             differs.add(cell)
     wrong = {(expectations[i].sheet, expectations[i].cell): float(results[i].found)
              for i in wrong_cells}
@@ -314,6 +325,5 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
             if reason is None:
                 reason = reasons[upstream] = consistent_reason(upstream, lang)
             r = out[i]
-            out[i] = type(r).of(r.name, r.index, r.quantity, r.sheet, r.cell, r.expected,
-                                r.found, "consistent", reason, r.equation, upstream)
+            out[i] = r._replace(status="consistent", reason=reason, upstream=upstream)
     return out

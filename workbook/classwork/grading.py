@@ -27,6 +27,7 @@ __all__ = [
     "quantity_kind",
     "tolerance_for",
     "grade_value",
+    "grade_found",
 ]
 
 
@@ -154,22 +155,30 @@ def _classify(value: Any, cell: Cell | None) -> tuple[str, str]:
 
 def grade_value(expectation: Expectation, value: Any, cell: Cell | None = None) -> tuple[str, str]:
     """('right' | 'wrong' | 'missing', reason) for one found value."""
-    expected = expectation.value
+    return grade_found(tolerance_for(expectation.name, expectation.index, expectation.quantity),
+                       expectation.value, value, cell)
+
+
+def grade_found(tolerance: Tolerance, expected: float | str, value: Any,
+                cell: Cell | None = None) -> tuple[str, str]:
+    """`grade_value` with the answer's tolerance (`tolerance_for`) and expected value
+    given: a class's graders look each cell's tolerance up once, not once a file."""
     if type(value) is float and type(expected) is float and math.isfinite(value):
         # the common case, a saved number against a number, graded as below without
         # classifying it
-        if tolerance_for(expectation.name, expectation.index,
-                         expectation.quantity).admits(value, expected):
-            return "right", ""
+        if tolerance.admits(value, expected):
+            return _RIGHT
         return "wrong", f"off by {value - expected:+.3g}"
     if isinstance(expected, str):
-        ok = isinstance(value, str) and value.strip() == expectation.value.strip()
-        return ("right", "") if ok else (("missing", "empty") if value is None else ("wrong", ""))
+        ok = isinstance(value, str) and value.strip() == expected.strip()
+        return _RIGHT if ok else (("missing", "empty") if value is None else ("wrong", ""))
     kind, why = _classify(value, cell)
     if kind == "missing":
         return "missing", why
-    expected = float(expectation.value)
-    if tolerance_for(expectation.name, expectation.index,
-                     expectation.quantity).admits(float(value), expected):
-        return "right", ""
+    expected = float(expected)
+    if tolerance.admits(float(value), expected):
+        return _RIGHT
     return "wrong", f"off by {float(value) - expected:+.3g}"
+
+
+_RIGHT = ("right", "")

@@ -17,7 +17,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from .grading import quantity_kind
 from .messages import (
@@ -55,11 +55,13 @@ STATUS_ORDER = ("wrong", "missing", "consistent", "right")
 (a new verdict of the grader) is counted after them."""
 
 
-@dataclass(frozen=True)
-class CellResult:
+class CellResult(NamedTuple):
     """The verdict on one answer cell: ``status`` is 'right', 'wrong', 'missing' or
     'consistent' (wrong against the key, right from the student's own inputs: it earns
-    its points)."""
+    its points).
+
+    A named tuple: verification makes one per answer cell (160 000 for a class of 300),
+    and a tuple is made, pickled between processes and held at C speed."""
 
     name: str
     index: int
@@ -75,19 +77,6 @@ class CellResult:
     upstream: tuple[str, ...] = ()
     """For a 'consistent' cell: the defined names of the student's inputs that differ from
     the key (the error it carries forward, `workbook.classwork.followthrough`)."""
-
-    @classmethod
-    def of(cls, name: str, index: int, quantity: str, sheet: str, cell: str,
-           expected: float | str, found: Any, status: str, reason: str = "",
-           equation: str = "", upstream: tuple[str, ...] = ()) -> CellResult:
-        """The same result as ``CellResult(...)``, made without the frozen dataclass's
-        one ``object.__setattr__`` a field: verification makes one per answer cell,
-        160 000 for a class of 300."""
-        result = object.__new__(cls)
-        vars(result).update(name=name, index=index, quantity=quantity, sheet=sheet, cell=cell,
-                            expected=expected, found=found, status=status, reason=reason,
-                            equation=equation, upstream=upstream)
-        return result
 
     @property
     def where(self) -> str:

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import dataclasses
 import multiprocessing
-import operator
 import tempfile
 from collections.abc import Iterable, Sequence
 from concurrent.futures.process import BrokenProcessPool
@@ -50,7 +49,7 @@ from .annotate import ANNOTATED_PROPERTY, annotate_submission, checked_copy_path
 from .classkey import ClassKey, load_key, match_student
 from .followthrough import follow_through
 from .gradebook import GradebookRow, gradebook_rows, write_gradebook, write_moodle_import
-from .grading import Expectation, grade_value
+from .grading import Expectation, Tolerance, grade_found, tolerance_for
 from .messages import workbook_language
 from .rebuild import expectations_from_workbook
 from .report import CellResult, SubmissionReport
@@ -65,44 +64,60 @@ __all__ = [
 ]
 
 
-def _grade(wb: Workbook, expectations: Sequence[Expectation]) -> list[CellResult]:
+def _grade(wb: Workbook, cells: Sequence[Expectation],
+           values: Sequence[float | str]) -> list[CellResult]:
+    """A result per answer cell: ``cells`` say where and what (their own values unused),
+    ``values`` what is expected in each."""
     results = []
-    cache: dict[str, list[tuple[str, str, Cell]] | None] = {}
-    for e in expectations:
-        cells = cache.get(e.name, _UNREAD)
-        if cells is _UNREAD:
-            cells = cache[e.name] = named_cells(wb, e.name)
-        if cells is None:
-            results.append(CellResult.of(e.name, e.index, e.quantity, e.sheet, "", e.value,
-                                         None, "missing", f"defined name {e.name} not found",
-                                         e.equation))
-        elif e.index >= len(cells):
-            results.append(CellResult.of(e.name, e.index, e.quantity, cells[0][0], "",
-                                         e.value, None, "missing",
-                                         f"outside the range of {e.name}", e.equation))
+    append = results.append
+    found_by_name: dict[str, list[tuple[str, str, Cell]] | None] = {}
+    for e, expected, tolerance in zip(cells, values, _tolerances(cells), strict=True):
+        found = found_by_name.get(e.name, _UNREAD)
+        if found is _UNREAD:
+            found = found_by_name[e.name] = named_cells(wb, e.name)
+        if found is None:
+            append(CellResult(e.name, e.index, e.quantity, e.sheet, "", expected, None,
+                              "missing", f"defined name {e.name} not found", e.equation))
+        elif e.index >= len(found):
+            append(CellResult(e.name, e.index, e.quantity, found[0][0], "", expected, None,
+                              "missing", f"outside the range of {e.name}", e.equation))
         else:
-            sheet, coordinate, cell = cells[e.index]
+            sheet, coordinate, cell = found[e.index]
             value = cell.value
-            status, reason = grade_value(e, value, cell)
-            results.append(CellResult.of(e.name, e.index, e.quantity, sheet, coordinate,
-                                         e.value, value, status, reason, e.equation))
+            status, reason = grade_found(tolerance, expected, value, cell)
+            append(CellResult(e.name, e.index, e.quantity, sheet, coordinate, expected, value,
+                              status, reason, e.equation))
     return results
 
 
 _UNREAD = object()
+
+_TOLERANCES: dict[int, tuple[Sequence[Expectation], list[Tolerance]]] = {}
+
+
+def _tolerances(cells: Sequence[Expectation]) -> list[Tolerance]:
+    """The tolerance of every answer cell (`tolerance_for`), worked out once for the
+    answer cells every student of a class key shares."""
+    known = _TOLERANCES.get(id(cells))
+    if known is None or known[0] is not cells:
+        if len(_TOLERANCES) >= 8:
+            _TOLERANCES.clear()
+        known = _TOLERANCES[id(cells)] = (
+            cells, [tolerance_for(e.name, e.index, e.quantity) for e in cells])
+    return known[1]
 
 
 FOLLOW_THROUGH = True
 """Grade errors carried forward as consistent (the benchmark measures it switched off)."""
 
 
-def _grade_fairly(wb: Workbook, expectations: Sequence[Expectation],
+def _grade_fairly(wb: Workbook, cells: Sequence[Expectation], values: Sequence[float | str],
                   rubric: Rubric) -> tuple[list[CellResult], list[BlockScore]]:
-    """The cells graded with follow-through (`workbook.classwork.followthrough`), and the points of
-    every block of the rubric (`workbook.classwork.rubric`)."""
-    results = _grade(wb, expectations)
+    """The cells graded (`_grade`) with follow-through (`workbook.classwork.followthrough`),
+    and the points of every block of the rubric (`workbook.classwork.rubric`)."""
+    results = _grade(wb, cells, values)
     if FOLLOW_THROUGH:
-        results = follow_through(wb, expectations, results)
+        results = follow_through(wb, cells, results)
     return results, score_blocks(results, rubric)
 
 
@@ -128,7 +143,8 @@ def _check_open(path: Path, key: ClassKey | None, wb: Workbook) -> SubmissionRep
     identity = read_identity(wb)
     if key is None:
         expectations, against = expectations_from_workbook(wb, path)
-        results, scores = _grade_fairly(wb, expectations, DEFAULT_RUBRIC)
+        results, scores = _grade_fairly(wb, expectations, [e.value for e in expectations],
+                                        DEFAULT_RUBRIC)
         flags = [UNTOUCHED_FLAG] if _untouched(results) else []
         return SubmissionReport(str(path), "flagged" if flags else "checked",
                                 identity.get("student_id", ""),
@@ -137,7 +153,7 @@ def _check_open(path: Path, key: ClassKey | None, wb: Workbook) -> SubmissionRep
                                 against=against, lang=workbook_language(wb.sheetnames),
                                 scores=scores)
     submitter, owner, flags = match_student(key, path, wb, identity)
-    results, scores = _grade_fairly(wb, owner.expected, key.rubric)
+    results, scores = _grade_fairly(wb, owner.cells, owner.values, key.rubric)
     if _untouched(results):
         flags.append(UNTOUCHED_FLAG)
     return SubmissionReport(
@@ -254,26 +270,22 @@ def _verify_job(job: tuple[Path, bool, Path | None], key: ClassKey | None
     path, recalc, recalculated = job
     report = verify_submission(path, key, recalc=recalc, recalculated=recalculated,
                                defer_recalc=True)
-    # From a worker the report travels as plain tuples: pickling hundreds of dataclass
-    # instances costs about half as much as checking the file.
+    # From a worker the report's cells travel as plain tuples: pickle writes and reads a
+    # named tuple through its class, five times as slowly.
     return _packed(report) if multiprocessing.parent_process() is not None else report
-
-
-_CELL_FIELDS = operator.attrgetter(*(f.name for f in dataclasses.fields(CellResult)))
-"""A `CellResult`'s fields as a tuple, in the order `CellResult.of` takes them."""
 
 
 def _packed(report: SubmissionReport) -> tuple:
     head = {f.name: getattr(report, f.name) for f in dataclasses.fields(report)
             if f.name != "cells"}
-    return head, list(map(_CELL_FIELDS, report.cells))
+    return head, list(map(tuple, report.cells))
 
 
 def _unpacked(item: SubmissionReport | tuple) -> SubmissionReport:
     if isinstance(item, SubmissionReport):
         return item
     head, cells = item
-    return SubmissionReport(**head, cells=[CellResult.of(*c) for c in cells])
+    return SubmissionReport(**head, cells=list(map(CellResult._make, cells)))
 
 
 def verify_submissions(paths: Iterable[str | Path], key: ClassKey | None = None, *,
