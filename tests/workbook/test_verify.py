@@ -290,6 +290,30 @@ def test_two_files_of_one_student_and_an_untouched_exercise_are_flagged(klass, t
                                                f"withheld, would be 0/{most}")
 
 
+def test_two_workers_report_what_one_process_reports(klass, tmp_path):
+    """The reports that come back from the workers, as tuples made results again, equal
+    those made in one process; the collector paused while they are gathered is running
+    again after, and one the caller paused stays paused."""
+    import gc
+
+    key = load_key(klass.manifest)
+    a = _fill(klass.members[0], tmp_path / klass.members[0].path.name,
+              spoil={("K_24", 0): 1.0, ("y_24", 3): "x"})
+    b = _fill(klass.members[1], tmp_path / klass.members[1].path.name)
+    paths = [a, b, klass.members[2].path, tmp_path / "missing.xlsx"]
+    here = verify_submissions(paths, key, quiet=True, workers=1)
+    pooled = verify_submissions(paths, key, quiet=True, workers=2)
+    assert pooled == here
+    assert [r.status for r in pooled] == ["checked", "checked", "flagged", "error"]
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        verify_submissions(paths[:2], key, quiet=True, workers=2)
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
+
+
 def test_annotated_copy_marks_cells_and_leaves_the_original(klass, tmp_path):
     key = load_key(klass.manifest)
     member = klass.members[0]
