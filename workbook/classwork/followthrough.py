@@ -163,9 +163,12 @@ class StudentValues:
     def cells(self, sheet: str, ref: str) -> np.ndarray:
         block = self._ranges.get((sheet, ref))
         if block is None:
-            rows, columns, coordinates = _area(ref)
-            block = np.array([self._value(sheet, c) for c in coordinates],
-                             dtype=float).reshape(rows, columns)
+            if ":" in ref:
+                rows, columns, coordinates = _area(ref)
+                block = np.array([self._value(sheet, c) for c in coordinates],
+                                 dtype=float).reshape(rows, columns)
+            else:
+                block = np.array([[self._value(sheet, ref)]], dtype=float)
             block.setflags(write=False)  # shared by the formulas that read it
             self._ranges[(sheet, ref)] = block
         return block
@@ -325,5 +328,6 @@ def follow_through(wb: Any, expectations: Sequence[Any], results: Sequence[Any],
             if reason is None:
                 reason = reasons[upstream] = consistent_reason(upstream, lang)
             r = out[i]
-            out[i] = r._replace(status="consistent", reason=reason, upstream=upstream)
+            out[i] = type(r)(r.name, r.index, r.quantity, r.sheet, r.cell, r.expected, r.found,
+                             "consistent", reason, r.equation, upstream)
     return out
