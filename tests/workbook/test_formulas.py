@@ -18,10 +18,21 @@ from compass.scenario import load_scenario
 from compass.variants import draw_variant, load_class_template
 from tests.conftest import ROOT, THESIS_TEMPLATE
 from workbook.writing.build import build_workbook
-from workbook.writing.formulas import FormulaError, Ref, cell_value, evaluate, references
+from workbook.writing.formulas import (
+    FormulaError,
+    Ref,
+    cell_value,
+    column_form,
+    evaluate,
+    filled_down,
+    references,
+)
 from workbook.writing.ledger import ENGINE_ABS_TOL, ENGINE_REL_TOL
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
+COLUMN_ULPS = 2
+"""A column evaluated at once against each of its rows alone (12 orders of magnitude below
+any grading tolerance)."""
 
 
 class _Expected:
@@ -121,6 +132,49 @@ def test_spreadsheet_precedence_and_functions():
     assert ev("=DEGREES(ASIN(0.5))")[0, 0] == pytest.approx(30.0)
     with pytest.raises(FormulaError):
         ev("=VLOOKUP(1,{1},2)")
+
+
+def test_a_formula_filled_down_moves_the_rows_without_a_dollar():
+    # what a spreadsheet writes when the cell is copied 3 rows down (fill handle, Ctrl+D)
+    assert filled_down("=$K$5*A5^6+K$6*$A5", 3) == "$K$5*A8^6+K$6*$A8"
+    assert filled_down("='Swing 24'!C5 - D5", 2) == "'Swing 24'!C7-D7"
+    assert filled_down("=SUM(B5:B7)", 1) == "SUM(B6:B8)"
+    assert column_form("=$K$5*A5^6+MOD(A6,360)", 25) == "=$K$5*A5:A29^6+MOD(A6:A30,360)"
+    # a range, a name, an aggregate, IF or an array constant is no element-by-element column
+    for formula in ("=SUM(B5:B7)", "=dk_24*2", "=MAX(A5,B5)", '=IF(A5>0,A5,"")', "=A5*{1,2}"):
+        assert column_form(formula, 3) is None, formula
+
+
+@pytest.mark.parametrize("which", ["thesis solution", "class exercise"])
+def test_a_column_of_filled_down_formulas_evaluates_as_each_row_alone(builds, which):
+    """Follow-through evaluates a run of rows filled down from one formula (y, L, δk of a
+    swing) as one column: each row of it must be what that row's own formula gives."""
+    built = builds[which]
+    resolver = _Expected(built)
+    runs: dict[tuple[str, str], list] = {}
+    for entry in built.ledger:
+        if entry.name and built.ledger.array_position(entry) == 0:
+            runs.setdefault((entry.sheet, entry.name), []).append(entry)
+    columns = 0
+    for (sheet, _), entries in runs.items():
+        first = entries[0]
+        start = int(first.cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ"))
+        if len(entries) < 2 or any(filled_down(first.formula, k) != filled_down(e.formula, 0)
+                                   for k, e in enumerate(entries)):
+            continue
+        form = column_form(first.formula, len(entries))
+        if form is None:
+            continue
+        column = evaluate(form, sheet, resolver)
+        alone = [cell_value(evaluate(e.formula, sheet, resolver), 0) for e in entries]
+        assert column.shape == (len(entries), 1)
+        # numpy may take another loop for a column than for one value (x² by SIMD or by
+        # libm): the same to within COLUMN_ULPS units in the last place
+        np.testing.assert_array_max_ulp(column[:, 0], np.array(alone), maxulp=COLUMN_ULPS)
+        assert int(entries[-1].cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")) == \
+            start + len(entries) - 1
+        columns += 1
+    assert columns >= 8  # y, L, δk, δk² of each swing, the turn error's columns …
 
 
 def test_references_cover_cells_ranges_sheets_and_names():

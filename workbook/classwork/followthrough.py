@@ -11,12 +11,15 @@ a student filled are their inputs whatever formula they typed: a trendline fitte
 the wrong order is wrong (its formula reads only the given data), and everything after
 it computed from those coefficients is consistent.  Empty input cells count as 0, as in
 a spreadsheet; a text or error value makes the result NaN, so nothing built on it is
-consistent.
+consistent.  The wrong cells of a run of rows filled down from one formula (a swing's
+y, L, δk columns) are evaluated at once, as one column, to within a unit in the last
+place of each row alone (`workbook.writing.formulas.column_form`).
 """
 
 from __future__ import annotations
 
 import math
+import re
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from functools import lru_cache
@@ -27,7 +30,13 @@ from openpyxl.utils import get_column_letter, range_boundaries
 from openpyxl.utils.cell import coordinate_to_tuple
 
 from ..reading.cellreader import SubmissionCells, cell_position
-from ..writing.formulas import FormulaError, cell_value, compile_formula
+from ..writing.formulas import (
+    FormulaError,
+    cell_value,
+    column_form,
+    compile_formula,
+    filled_down,
+)
 from ..writing.ledger import Cell, Ledger, LedgerEntry, values_agree
 from .grading import tolerance_for
 from .messages import consistent_reason
@@ -85,6 +94,7 @@ class KeyPlan:
         self._positions: dict[Cell, int] = {}
         self._inputs: dict[Cell, tuple[tuple[str, Cell], ...]] = {}
         self._name_ranges: dict[str, tuple[str, str] | None] = {}
+        self._columns: dict[tuple[Cell, ...], str | None] = {}
 
     def entry(self, cell: Cell) -> LedgerEntry | None:
         try:
@@ -107,6 +117,20 @@ class KeyPlan:
                                         (read.sheet, read.cell))
                                        for read in self.ledger.reads(entry))
         return self._inputs[cell]
+
+    def column(self, cells: tuple[Cell, ...]) -> str | None:
+        """The formula computing these cells of consecutive rows at once
+        (`workbook.writing.formulas.column_form`), when each one's formula is the first
+        one filled down; else None."""
+        if cells not in self._columns:
+            entries = [self.ledger.at(*cell) for cell in cells]
+            first = entries[0]
+            start = _row(first.cell)
+            copies = all(filled_down(first.formula, _row(e.cell) - start)
+                         == filled_down(e.formula, 0) for e in entries[1:])
+            self._columns[cells] = column_form(first.formula, len(entries)) \
+                if copies else None
+        return self._columns[cells]
 
     def name_range(self, name: str) -> tuple[str, str] | None:
         """(sheet, bounding range) of a defined name the ledger holds on one sheet, else
@@ -195,6 +219,54 @@ def _bounding_range(entries: list[LedgerEntry]) -> str:
     return f"{get_column_letter(min_col)}{min_row}:{get_column_letter(max_col)}{max_row}"
 
 
+def _implied_by_columns(plan: KeyPlan, wrong: Mapping[Cell, float],
+                        values: StudentValues) -> dict[Cell, float]:
+    """What the wrong cells that lie in runs of rows filled down from one formula (a
+    swing's y, L and δk columns) imply, each run evaluated at once as one column
+    (`workbook.writing.formulas.column_form`) instead of once a cell; the other cells are
+    left to their own formulas."""
+    runs: dict[tuple[str, str, str], list[tuple[int, Cell, LedgerEntry]]] = {}
+    for cell in wrong:
+        entry = plan.entry(cell)
+        at = _CELL.fullmatch(cell[1])
+        if entry is not None and at is not None and plan.position(entry) == 0:
+            runs.setdefault((entry.sheet, entry.name, at[1]), []).append(
+                (int(at[2]), cell, entry))
+    out: dict[Cell, float] = {}
+    for (sheet, _, _), members in runs.items():
+        members.sort(key=lambda member: member[0])
+        start = 0
+        for end in range(1, len(members) + 1):
+            if end == len(members) or members[end][0] != members[end - 1][0] + 1:
+                if end - start > 1:
+                    out.update(_column_run(plan, members[start:end], sheet, values))
+                start = end
+    return out
+
+
+def _column_run(plan: KeyPlan, run: list[tuple[int, Cell, LedgerEntry]], sheet: str,
+                values: StudentValues) -> dict[Cell, float]:
+    """The implied values of a run of consecutive rows, when their formulas are the first
+    one filled down and it works element by element (`KeyPlan.column`); else none."""
+    form = plan.column(tuple(cell for _, cell, _ in run))
+    if form is None:
+        return {}
+    try:
+        result = compile_formula(form, sheet)(values)
+    except (FormulaError, ValueError, IndexError):
+        return {}
+    if result.shape != (len(run), 1):
+        return {}
+    return {cell: float(value) for (_, cell, _), value in zip(run, result[:, 0], strict=True)}
+
+
+_CELL = re.compile(r"([A-Z]{1,3})([0-9]{1,7})")
+
+
+def _row(coordinate: str) -> int:
+    return int(_CELL.fullmatch(coordinate)[2])
+
+
 def consistent_cells(plan: KeyPlan, wrong: Mapping[Cell, float], values: StudentValues,
                      differs: set[Cell]) -> dict[Cell, tuple[str, ...]]:
     """The wrong cells that are consistent with the student's own inputs.
@@ -208,20 +280,23 @@ def consistent_cells(plan: KeyPlan, wrong: Mapping[Cell, float], values: Student
     """
     out: dict[Cell, tuple[str, ...]] = {}
     results: dict[tuple[str, str], np.ndarray | None] = {}
+    by_columns = _implied_by_columns(plan, wrong, values)
     for cell, found in wrong.items():
         entry = plan.entry(cell)
         if entry is None:
             continue
-        key = (entry.sheet, entry.formula)
-        if key not in results:
-            try:
-                results[key] = compile_formula(entry.formula, entry.sheet)(values)
-            except (FormulaError, ValueError, IndexError, np.linalg.LinAlgError):
-                results[key] = None
-        result = results[key]
-        if result is None:
-            continue
-        implied = cell_value(result, plan.position(entry))
+        implied = by_columns.get(cell)
+        if implied is None:
+            key = (entry.sheet, entry.formula)
+            if key not in results:
+                try:
+                    results[key] = compile_formula(entry.formula, entry.sheet)(values)
+                except (FormulaError, ValueError, IndexError, np.linalg.LinAlgError):
+                    results[key] = None
+            result = results[key]
+            if result is None:
+                continue
+            implied = cell_value(result, plan.position(entry))
         if not math.isfinite(implied):
             continue
         if tolerance_for(entry.name, entry.index, entry.quantity).admits(found, implied):

@@ -33,11 +33,14 @@ __all__ = [
     "Ref",
     "Resolver",
     "FUNCTIONS",
+    "ELEMENTWISE",
     "parse",
     "references",
     "compile_formula",
     "evaluate",
     "cell_value",
+    "filled_down",
+    "column_form",
 ]
 
 
@@ -395,6 +398,55 @@ def _compile_call(fname: str, args: tuple, sheet: str) -> Compiled:
         (only,) = compiled
         return lambda resolver: _as2d(fn(only(resolver)))
     return lambda resolver: _as2d(fn(*[a(resolver) for a in compiled]))
+
+
+ELEMENTWISE = frozenset({"SIN", "COS", "TAN", "ASIN", "ACOS", "ATAN", "SQRT", "ABS", "EXP",
+                         "LN", "RADIANS", "DEGREES", "ATAN2", "MOD", "PI"})
+"""The functions of `FUNCTIONS` that work element by element (`column_form`)."""
+
+_CELL_PARTS = re.compile(r"(\$?)([A-Za-z]{1,3})(\$?)(\d+)")
+
+
+def _body(formula: str) -> list[tuple[str, str]]:
+    return _tokens(formula[1:] if formula.startswith("=") else formula)
+
+
+def filled_down(formula: str, rows: int) -> str:
+    """``formula`` copied ``rows`` rows down, as a spreadsheet fills it: every row number
+    without a ``$`` moves (written without spaces, so two formulas compare as text)."""
+    def move(m: re.Match[str]) -> str:
+        return f"{m[1]}{m[2]}{m[3]}{int(m[4]) + (0 if m[3] else rows)}"
+
+    out = []
+    for kind, text in _body(formula):
+        if kind == "ref":
+            sheet, bang, area = text.rpartition("!")
+            text = sheet + bang + _CELL_PARTS.sub(move, area)
+        out.append(text)
+    return "".join(out)
+
+
+def column_form(formula: str, rows: int) -> str | None:
+    """One formula whose value is the column of the ``rows`` formulas ``formula`` fills
+    down into (`filled_down`), its i-th row the i-th of them, when the formula works
+    element by element: numbers, single-cell references, the operators and the
+    `ELEMENTWISE` functions.  Each reference whose row moves becomes the range of the
+    rows it moves through (``=$K$5*A5^2`` for 25 rows: ``=$K$5*A5:A29^2``).  None for
+    anything else (a range, a defined name, an array constant, another function)."""
+    out = []
+    for kind, text in _body(formula):
+        if kind == "ref":
+            sheet, bang, area = text.rpartition("!")
+            m = _CELL_PARTS.fullmatch(area)
+            if m is None:
+                return None
+            if not m[3]:
+                text += f":{m[1]}{m[2]}{int(m[4]) + rows - 1}"
+        elif kind in ("name", "string") or text in ("{", "&") or \
+                (kind == "func" and text.upper() not in ELEMENTWISE):
+            return None
+        out.append(text)
+    return "=" + "".join(out)
 
 
 @lru_cache(maxsize=8192)
