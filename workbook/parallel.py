@@ -17,6 +17,9 @@ __all__ = ["PARALLEL_FROM", "default_workers", "process_map"]
 PARALLEL_FROM = 8
 """Below this many jobs a process pool costs more to start than it saves."""
 
+MAX_CHUNK = 8
+"""The most jobs a worker is sent at once (a class of 300 sends 4 at a time)."""
+
 _SHARED: Any = None
 
 
@@ -71,6 +74,7 @@ def process_map(func: Callable, jobs: Sequence, workers: int | None = None, *,
         return
     with ProcessPoolExecutor(max_workers=workers, initializer=_share,
                              initargs=(shared, os.getpid())) as pool:
-        # Small chunks: the last one leaves a worker idle for at most a few jobs.
+        # Small chunks: the last one leaves a worker idle for at most a few jobs, in a
+        # class of 3 000 as in one of 300.
         yield pool.map(_call_with_shared, [(func, job) for job in jobs],
-                       chunksize=max(1, len(jobs) // (32 * workers)))
+                       chunksize=max(1, min(MAX_CHUNK, len(jobs) // (32 * workers))))
