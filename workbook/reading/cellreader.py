@@ -219,9 +219,13 @@ class _Handler:
 
 
 def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler | None,
-            limits: ReadLimits, *, keep: bool = False) -> bytes:
+            limits: ReadLimits, *, keep: bool = False, unusual: _Unusual | None = None) -> bytes:
     """Parse ``part`` with expat, calling ``handler`` (only checking well-formedness
-    without one); return its bytes when ``keep``."""
+    without one); return its bytes when ``keep``.  ``unusual`` is told of what only the
+    callback parser reads right (see `_Unusual`).
+
+    A part of at most `_WHOLE_BYTES` (what its zip entry says; the archive gives no more
+    than that) is inflated and parsed in one piece, a larger one in chunks."""
     parser = expat.ParserCreate()
     parser.buffer_text = True
     parser.buffer_size = _CHUNK
@@ -234,19 +238,26 @@ def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler |
         parser.StartElementHandler = handler.start
         parser.EndElementHandler = handler.end
         parser.CharacterDataHandler = handler.text
-    total = 0
-    kept = bytearray()
+    if unusual is not None:
+        parser.XmlDeclHandler = unusual.declaration
+        parser.CommentHandler = unusual.mark
+        parser.StartCdataSectionHandler = unusual.mark
+        parser.ProcessingInstructionHandler = unusual.mark
     try:
-        with archive.open(part) as member:
+        info = archive.getinfo(part)
+        with archive.open(info) as member:
+            if info.file_size <= _WHOLE_BYTES:
+                data = member.read(_WHOLE_BYTES + 1)
+                _refuse_larger(path, part, len(data), limits)
+                parser.Parse(data, True)
+                return data if keep else b""
+            total = 0
+            kept = bytearray()
             while chunk := member.read(_CHUNK):
                 total += len(chunk)
                 if keep:
                     kept += chunk
-                if total > limits.max_part_bytes:
-                    _raise(InputLimitError, path,
-                           f"{one_line(part)} is larger than "
-                           f"{limits.max_part_bytes // (1024 * 1024)} MiB",
-                           "an exercise is far smaller; resubmit the workbook saved by a spreadsheet")
+                _refuse_larger(path, part, total, limits)
                 parser.Parse(chunk, False)
             parser.Parse(b"", True)
         return bytes(kept)
@@ -259,6 +270,37 @@ def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler |
     except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, RuntimeError) as exc:
         _raise(CorruptArchiveError, path, f"member {one_line(part)!r} is damaged ({one_line(exc)})",
                "save the workbook again and resubmit the complete file")
+
+
+_WHOLE_BYTES = 2 * 1024 * 1024
+"""A part up to this size is inflated in one piece: as cheap in memory as the chunks of a
+sheet, which are kept, and far cheaper in time than feeding expat piece by piece."""
+
+
+def _refuse_larger(path: Path, part: str, size: int, limits: ReadLimits) -> None:
+    if size > limits.max_part_bytes:
+        _raise(InputLimitError, path,
+               f"{one_line(part)} is larger than {limits.max_part_bytes // (1024 * 1024)} MiB",
+               "an exercise is far smaller; resubmit the workbook saved by a spreadsheet")
+
+
+_UTF8_NAME = re.compile(r"utf-?8", re.I)
+
+
+class _Unusual:
+    """What expat meets in a sheet that only its callbacks read right (`_SheetPart`), not
+    the search of the checked bytes: a declared encoding other than UTF-8, a comment,
+    CDATA, a processing instruction.  Spreadsheets write none of them in a sheet."""
+
+    def __init__(self) -> None:
+        self.found = False
+
+    def declaration(self, _version: str, encoding: str | None, _standalone: int) -> None:
+        if encoding is not None and _UTF8_NAME.fullmatch(encoding) is None:
+            self.found = True
+
+    def mark(self, *_args: Any) -> None:
+        self.found = True
 
 
 def _local(name: str) -> str:
@@ -483,10 +525,6 @@ _FORMULA = re.compile(rb"<" + _NS + rb"f[\s/>]")
 _VALUE = re.compile(rb"<" + _NS + rb"v(?:\s[^>]*)?>(.*?)</" + _NS + rb"v\s*>", re.S)
 _TEXT = re.compile(rb"<" + _NS + rb"t(?:\s[^>]*)?>(.*?)</" + _NS + rb"t\s*>", re.S)
 _PHONETIC = re.compile(rb"<" + _NS + rb"rPh\b.*?</" + _NS + rb"rPh\s*>", re.S)
-# What only the full parser reads right: other encodings, CDATA, comments, instructions
-# after the declaration. Spreadsheets write none of them in a sheet.
-_UNUSUAL = re.compile(rb"<!\[CDATA\[|<!--|<\?(?!xml\s)")
-
 
 class _Found(dict):
     """The wanted cells of a sheet, coordinate → `NamedCell`; ``shared`` holds the cells
@@ -515,7 +553,12 @@ def _record(found: _Found, ref: str, kind: str, text: str | None, formula: bool)
 
 # A cell element that does not begin with r="…" (no r, or another attribute first):
 # where none is, every cell names itself as spreadsheets write them.
-_NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[>/])')
+_NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[\t\n\r>/])')
+_PREFIXED = re.compile(rb":c")  # an element with a namespace prefix (<x:c>): rare
+_UTF16_START = (b"\xff\xfe", b"\xfe\xff", b"\x00", b"<\x00")
+_MIN_CELL_BYTES = 4
+"""The fewest bytes a cell element takes (``<c/>``): a part shorter than this many times
+`ReadLimits.max_sheet_cells` cannot hold more cells than the limit."""
 _KEEP_PART_BYTES = 2 * 1024 * 1024
 """A checked sheet part up to this size is kept for a second read of its sheet."""
 _KEEP_TOTAL_BYTES = 8 * 1024 * 1024
@@ -523,41 +566,47 @@ _KEEP_TOTAL_BYTES = 8 * 1024 * 1024
 
 def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
                 wanted: set[str], limits: ReadLimits,
-                checked: dict[str, bytes] | None = None) -> _Found:
+                checked: dict[str, tuple[bytes, bool]] | None = None) -> _Found:
     """The wanted cells of one sheet part, by coordinate.
 
     expat checks the whole part first (well-formed, no DTD), without a callback per
     element; the cells are then found in the checked bytes by their tags, which costs a
     fraction of a callback per element.  A part in another encoding than UTF-8 or with
-    CDATA, comments or processing instructions goes through expat's callbacks
-    (`_SheetPart`) instead.  ``checked`` keeps the checked bytes of small parts (part →
-    bytes), so a second read of a sheet is not inflated and checked again.
+    CDATA, comments or processing instructions (expat says so, `_Unusual`) goes through
+    expat's callbacks (`_SheetPart`) instead.  ``checked`` keeps the checked bytes of small
+    parts and whether they are plain (part → (bytes, plain)), so a second read of a sheet
+    is not inflated and checked again.
     """
-    data = checked.get(part) if checked is not None else None
-    if data is None:
-        data = _stream(path, archive, part, None, limits, keep=True)
+    entry = checked.get(part) if checked is not None else None
+    if entry is None:
+        unusual = _Unusual()
+        data = _stream(path, archive, part, None, limits, keep=True, unusual=unusual)
+        entry = data, not unusual.found and not data.startswith(_UTF16_START)
         if checked is not None and len(data) <= _KEEP_PART_BYTES and \
-                sum(map(len, checked.values())) + len(data) <= _KEEP_TOTAL_BYTES:
-            checked[part] = data
-    head = data[:200]
-    utf8 = not head.startswith((b"\xff\xfe", b"\xfe\xff")) and (
-        b"encoding" not in head.split(b"?>", 1)[0]
-        or re.search(rb"encoding\s*=\s*[\"']utf-?8[\"']", head, re.I) is not None)
-    if not utf8 or _UNUSUAL.search(data, 5):
+                sum(len(d) for d, _ in checked.values()) + len(data) <= _KEEP_TOTAL_BYTES:
+            checked[part] = entry
+    data, plain = entry
+    if not plain:
         scan = _SheetPart(path, sheet, wanted, limits)
         _stream(path, archive, part, scan, limits)
         return scan.found
-    prefixed = b":c" in data  # elements with a namespace prefix (<x:c>): rare
-    self_named = not prefixed and _NOT_SELF_NAMED.search(data) is None
-    if self_named:
-        count = data.count(b'<c r="')
+    prefixed = _PREFIXED.search(data) is not None
+    if len(data) >= _MIN_CELL_BYTES * (limits.max_sheet_cells + 1):
+        self_named = not prefixed and _NOT_SELF_NAMED.search(data) is None
+        if self_named:
+            count = data.count(b'<c r="')
+        else:
+            count = len(_ANY_CELL.findall(data)) if prefixed else \
+                data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
+            if count <= limits.max_sheet_cells and not prefixed:
+                count += data.count(b"<c\t") + data.count(b"<c\n") + data.count(b"<c\r")
+        if count > limits.max_sheet_cells:
+            _too_many_cells(path, sheet, limits)
     else:
-        count = len(_ANY_CELL.findall(data)) if prefixed else \
-            data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
-    if count > limits.max_sheet_cells:
-        _too_many_cells(path, sheet, limits)
-    if self_named:
-        return _self_named_cells(data, wanted, sheet, path, limits)
+        self_named = not prefixed
+    found = _self_named_cells(data, wanted, sheet, path, limits) if self_named else None
+    if found is not None:
+        return found
     found = _Found()
     for m, ref in _cells_in_order(data, wanted):
         _keep(found, ref, m.group(2), m.group(3), _content(data, m), sheet, path, limits)
@@ -565,19 +614,23 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
 
 
 def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
-                      limits: ReadLimits) -> _Found:
+                      limits: ReadLimits) -> _Found | None:
     """The wanted cells of a sheet whose every cell names itself first (``<c r="C5"``), as
-    every spreadsheet writes: one pattern of the wanted coordinates finds them, so the
-    cells not wanted are passed over by the regular-expression engine, and a plain
-    number (``<c r="C5" s="3" t="n"><v>1.5</v></c>``) is taken without more parsing.  A
-    cell inside a cell (never written by a spreadsheet) sends the sheet to the search
-    cell by cell, which reads such a cell as it always did."""
+    every spreadsheet writes; None when a cell does not (then the cells are found in
+    document order, `_cells_in_order`).  One pattern of the wanted coordinates finds them,
+    so the cells not wanted are passed over by the regular-expression engine, and a plain
+    number (``<c r="C5" s="3" t="n"><v>1.5</v></c>``) is taken without more parsing; the
+    same pattern stops at a cell that does not name itself.  A cell inside a cell (never
+    written by a spreadsheet) sends the sheet to the search cell by cell, which reads
+    such a cell as it always did."""
     if isinstance(wanted, _AllCells):
         pattern = _ANY_CELL_PATTERN
     elif len(wanted) <= _PATTERN_MAX_CELLS:
         pattern = _wanted_cells_pattern(frozenset(wanted))
-    else:
+    elif _NOT_SELF_NAMED.search(data) is None:
         return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+    else:
+        return None
     found = _Found()
     longest = limits.max_string_chars
     for cell in pattern.finditer(data):
@@ -588,10 +641,17 @@ def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
             found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace"))
                                           if value is None else value)
             continue
+        if ref is None:
+            return None  # a cell that does not name itself
         if number is not None:  # too long: the general path refuses it in its words
             attrs, inner = b"", b"<v>" + number + b"</v>"
-        elif inner is not None and b'<c r="' in inner:
-            return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+        elif inner is not None and b"<c" in inner:
+            if _NOT_SELF_NAMED.search(inner) is not None:
+                return None
+            if b'<c r="' in inner:
+                if _NOT_SELF_NAMED.search(data) is not None:
+                    return None
+                return _self_named_cells_by_search(data, wanted, sheet, path, limits)
         _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
     return found
 
@@ -615,9 +675,11 @@ by one pattern of their coordinates; more, by a set lookup per cell."""
 
 def _cell_pattern(coordinates: bytes) -> re.Pattern[bytes]:
     """A cell at one of ``coordinates`` (a pattern): (coordinate, the text of a plain
-    number's ``<v>``, else attributes, '/' when empty, content)."""
-    return re.compile(rb'<c r="(' + coordinates + rb')"(?:(?: s="[0-9]+")?(?: t="n")?>'
-                      rb'<v>([^<&]*)</v></c>|([^>]*?)(?:(/)>|>(.*?)</c\s*>))', re.S)
+    number's ``<v>``, else attributes, '/' when empty, content); or a cell that does not
+    name itself first, every group None."""
+    return re.compile(rb'<c(?: r="(' + coordinates + rb')"(?:(?: s="[0-9]+")?(?: t="n")?>'
+                      rb'<v>([^<&]*)</v></c>|([^>]*?)(?:(/)>|>(.*?)</c\s*>))'
+                      rb'|(?: (?!r=")|[\t\n\r>/]))', re.S)
 
 
 _ANY_CELL_PATTERN = _cell_pattern(rb"[A-Z]{1,3}[0-9]{1,7}")
@@ -1020,7 +1082,7 @@ class _Package:
         self.path, self.limits, self.formulas = path, limits, formulas
         self.archive = archive
         self.members = set(self.archive.namelist())
-        self.checked: dict[str, bytes] = {}
+        self.checked: dict[str, tuple[bytes, bool]] = {}
         book = _WorkbookPart(path, limits)
         _stream(path, self.archive, workbook_part, book, limits)
         rels = _Relationships()
