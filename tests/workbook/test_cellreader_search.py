@@ -4,6 +4,8 @@ a cell inside a cell (which no spreadsheet writes) falls back to the lookup."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import openpyxl
 import pytest
 from openpyxl.workbook.defined_name import DefinedName
@@ -49,12 +51,14 @@ def test_a_cell_inside_a_cell_is_read_by_the_lookup(tmp_path):
 @pytest.mark.parametrize("text", [b"1.5", b" 1.5 ", b"-0.25", b"-0.0", b"1.", b".5", b"1.5e3",
                                   b"1.5E-3", b"1_0.5", b"+1.5", b"1.5\t", b"12345678901234.5",
                                   b"1.5e999", b"-1.5e999", b"nan", b"1.2.3", b"12", b"-7",
-                                  b"\xd9\xa1.5", b"\xa01.5", b"", b"."])
-def test_a_decimal_read_from_its_bytes_is_what_the_text_reads(text):
-    """The plain number's shortcut (`_decimal`) gives `_number`'s value, or leaves it to
-    `_number`: an integer, a non-finite or non-ASCII text."""
-    from workbook.reading.cellreader import _decimal, _number
+                                  b"123456789012345678", b"\xd9\xa1.5", b"\xa01.5", b"", b"."])
+def test_a_plain_number_read_from_its_bytes_is_what_its_text_reads(text):
+    """A plain number's cell (``<c r="A1"><v>…</v></c>``), read from its bytes, holds what
+    `_number` reads from its text: a float, an int for an integer, `NotANumber` else."""
+    from workbook.reading.cellreader import ALL_CELLS, ReadLimits, _number, _self_named_cells
 
-    fast, slow = _decimal(text), _number(text.decode("utf-8", "replace"))
-    if fast is not None:
-        assert type(slow) is float and repr(fast) == repr(slow)
+    data = b'<sheetData><row r="1"><c r="A1" s="3"><v>' + text + b"</v></c></row></sheetData>"
+    cell = _self_named_cells(data, ALL_CELLS, "Data", Path("x.xlsx"), ReadLimits())["A1"]
+    expected = _number(text.decode("utf-8", "replace"))
+    assert (type(cell.value), repr(cell.value)) == (type(expected), repr(expected))
+    assert (cell.data_type, cell.formula) == ("n", False)

@@ -633,11 +633,21 @@ def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
         return None
     found = _Found()
     longest = limits.max_string_chars
+    isfinite = math.isfinite
     for cell in pattern.finditer(data):
         ref, number, attrs, empty, inner = cell.groups()
         if number is not None and len(number) <= longest:  # no more characters than bytes
             coordinate = ref.decode("ascii")
-            value = _decimal(number)
+            value = None
+            if b"." in number:  # a decimal, read from its bytes as `_number` reads its text
+                try:
+                    value = float(number)
+                except ValueError:
+                    pass
+                else:
+                    if not isfinite(value):
+                        value = None
+            # an integer keeps its type; what float() refuses, `_number` reads in its words
             found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace"))
                                           if value is None else value)
             continue
@@ -654,18 +664,6 @@ def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
                 return _self_named_cells_by_search(data, wanted, sheet, path, limits)
         _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
     return found
-
-
-def _decimal(text: bytes) -> float | None:
-    """What `_number` makes of a saved number written with a decimal point (the usual
-    answer), read from its bytes; None for anything else, which `_number` reads."""
-    if b"." not in text:
-        return None  # an integer keeps its type, and a text without a point is not one
-    try:
-        value = float(text)
-    except ValueError:
-        return None
-    return value if math.isfinite(value) else None
 
 
 _PATTERN_MAX_CELLS = 4096
@@ -989,6 +987,13 @@ class SubmissionCells:
         return out or None
 
 
+@functools.lru_cache(maxsize=16_384)
+def _named(scope: int | None, text: str) -> _Name:
+    """A defined name's scope and areas (the same names recur in every file)."""
+    areas = parse_destinations(text)
+    return _Name(scope, areas, sum(area_size(a) for _, a in areas) if areas else 0)
+
+
 def _chosen(candidates: list[_Name]) -> _Name:
     """Of the names of one text, the workbook-scope one, else the first."""
     for candidate in candidates:
@@ -1100,9 +1105,7 @@ class _Package:
         for name, scope, text in book.names:
             if name.startswith("_xlnm."):
                 continue
-            areas = parse_destinations(text)
-            size = sum(area_size(a) for _, a in areas) if areas else 0
-            self.names.setdefault(name, []).append(_Name(scope, areas, size))
+            self.names.setdefault(name, []).append(_named(scope, text))
         self.shared = next((_part_path(workbook_part, t) for t in rels.targets.values()
                             if t.endswith("sharedStrings.xml")), "xl/sharedStrings.xml")
 
