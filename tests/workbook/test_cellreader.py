@@ -138,3 +138,16 @@ def test_a_cell_no_name_covers_is_read_with_its_sheet_once(tmp_path, form, monke
     assert book["Data"]["D5"].value == 7.25 and book["Data"]["B1"].value == 2
     assert book["Data"]["Z9"].value is None
     assert wanted == [cellreader.ALL_CELLS]  # one more pass over the sheet, not one a cell
+
+
+@pytest.mark.parametrize("scope", ["²", "x", "-1", ""])
+def test_a_sheet_scope_that_is_not_a_number_is_no_scope(tmp_path, scope):
+    # str.isdigit() holds for "²", which int() refuses: the scope is read as absent
+    good = hostile.make_good_xlsx(tmp_path, "scope.xlsx", value=4.25)
+    case = hostile.rewrite_member(
+        good, tmp_path / "case.xlsx", "xl/workbook.xml",
+        lambda xml: xml.replace(b'<definedName name="answer">',
+                                f'<definedName name="answer" localSheetId="{scope}">'.encode()))
+    book = read_named_cells(case)
+    assert [n.sheet_scope for n in book.defined_names["answer"]] == [None]
+    assert named_cells(book, "answer")[0][2].value == 4.25

@@ -337,7 +337,7 @@ class _WorkbookPart(_Handler):
                        "an exercise has far fewer; resubmit the workbook saved by a spreadsheet")
             scope = attrs.get("localSheetId")
             self._name = (attrs.get("name", ""),
-                          int(scope) if scope is not None and scope.isdigit() else None)
+                          int(scope) if scope is not None and scope.isdecimal() else None)
             self._buf, self._chars = [], 0
 
     def text(self, data: str) -> None:
