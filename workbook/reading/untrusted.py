@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import NoReturn
 from xml.etree.ElementTree import ParseError
+from xml.parsers import expat
 
 import openpyxl
 import openpyxl.xml
@@ -383,6 +384,64 @@ def _check_package(path: Path, archive: zipfile.ZipFile) -> tuple[str, dict[str,
               "open the original in a spreadsheet and save it as .xlsx")
     raw = archive.read("[Content_Types].xml")
     _refuse_dtd(path, "[Content_Types].xml", raw)
+    types, defaults = _content_types(raw) or _content_types_defused(path, raw)
+    part = next((name for name, kind in types.items() if kind in _WORKBOOK_TYPES), None)
+    if part is None and defaults & set(_WORKBOOK_TYPES):
+        part = "xl/workbook.xml"
+    if part is None or part not in names:
+        missing = part or "a workbook part"
+        _fail(NotAnXlsxError, path, f"a zip archive without the workbook ({missing} is missing)",
+              "open the original in a spreadsheet and save it as .xlsx")
+    return part, types
+
+
+_ContentTypes = tuple[dict[str, str], set[str]]
+
+
+class _NotPlain(Exception):
+    """A DTD where none belongs: `_content_types_defused` says what it is."""
+
+
+def _content_types(raw: bytes) -> _ContentTypes | None:
+    """The overrides (part name without the leading ``/`` → content type) and the default
+    content types of ``[Content_Types].xml``, as `_content_types_defused` reads them from
+    the root's children, by one expat pass without a tree; None when expat refuses the
+    part or it declares a DTD (then defusedxml reads it and says why it is refused)."""
+    types: dict[str, str] = {}
+    defaults: set[str] = set()
+    depth = 0
+
+    def start(name: str, attrs: dict[str, str]) -> None:
+        nonlocal depth
+        depth += 1
+        if depth == 2:
+            local = name.rpartition("}")[2]
+            if local == "Override":
+                types.setdefault(attrs.get("PartName", "").lstrip("/"), attrs.get("ContentType", ""))
+            elif local == "Default":
+                defaults.add(attrs.get("ContentType", ""))
+
+    def end(_name: str) -> None:
+        nonlocal depth
+        depth -= 1
+
+    def refuse(*_args: object) -> NoReturn:
+        raise _NotPlain
+
+    parser = expat.ParserCreate(namespace_separator="}")  # names as ElementTree reads them
+    parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
+    parser.StartDoctypeDeclHandler = parser.EntityDeclHandler = refuse
+    parser.ExternalEntityRefHandler = refuse
+    parser.StartElementHandler, parser.EndElementHandler = start, end
+    try:
+        parser.Parse(raw, True)
+    except (expat.ExpatError, _NotPlain):
+        return None
+    return types, defaults
+
+
+def _content_types_defused(path: Path, raw: bytes) -> _ContentTypes:
+    """`_content_types` through defusedxml, which names what it refuses."""
     try:
         root = defused_fromstring(raw)
     except DefusedXmlException as exc:
@@ -399,14 +458,7 @@ def _check_package(path: Path, archive: zipfile.ZipFile) -> tuple[str, dict[str,
             types.setdefault(element.get("PartName", "").lstrip("/"), element.get("ContentType", ""))
         elif local == "Default":
             defaults.add(element.get("ContentType", ""))
-    part = next((name for name, kind in types.items() if kind in _WORKBOOK_TYPES), None)
-    if part is None and defaults & set(_WORKBOOK_TYPES):
-        part = "xl/workbook.xml"
-    if part is None or part not in names:
-        missing = part or "a workbook part"
-        _fail(NotAnXlsxError, path, f"a zip archive without the workbook ({missing} is missing)",
-              "open the original in a spreadsheet and save it as .xlsx")
-    return part, types
+    return types, defaults
 
 
 def _refuse_dtd(path: Path, member: str, chunk: bytes) -> None:
