@@ -77,3 +77,11 @@ def test_malformed_content_types_are_refused_as_before(tmp_path):
     with pytest.raises(errors.NotAnXlsxError, match=r"\[Content_Types\]\.xml is unreadable "
                                                     r"\(unclosed token: line 1"):
         untrusted.check_untrusted_package(case)
+
+
+def test_content_types_remembered_are_those_read_and_the_callers_own():
+    raw = DOCUMENTS["plain"].encode()
+    first = untrusted._remembered_content_types(raw)
+    first[0]["changed"] = "by a caller"
+    assert untrusted._remembered_content_types(raw) == _content_types(raw)
+    assert untrusted._remembered_content_types(b"<Types>") is None

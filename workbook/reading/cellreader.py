@@ -19,6 +19,7 @@ entities refused (`XmlAttackError`) on top of the DTD scan of `workbook.reading.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import html
 import math
@@ -26,7 +27,7 @@ import posixpath
 import re
 import zipfile
 import zlib
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NoReturn
@@ -226,6 +227,29 @@ def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler |
 
     A part of at most `_WHOLE_BYTES` (what its zip entry says; the archive gives no more
     than that) is inflated and parsed in one piece, a larger one in chunks."""
+    parser = _parser(path, part, handler, unusual)
+    with _part_errors(path, part):
+        info = archive.getinfo(part)
+        if info.file_size <= _WHOLE_BYTES:
+            data = _inflate(path, archive, info, limits)
+            parser.Parse(data, True)
+            return data if keep else b""
+        total = 0
+        kept = bytearray()
+        with archive.open(info) as member:
+            while chunk := member.read(_CHUNK):
+                total += len(chunk)
+                if keep:
+                    kept += chunk
+                _refuse_larger(path, part, total, limits)
+                parser.Parse(chunk, False)
+            parser.Parse(b"", True)
+        return bytes(kept)
+
+
+def _parser(path: Path, part: str, handler: _Handler | None,
+            unusual: _Unusual | None) -> Any:
+    """An expat parser that refuses DTDs and entities, calling ``handler``."""
     parser = expat.ParserCreate()
     parser.buffer_text = True
     parser.buffer_size = _CHUNK
@@ -243,24 +267,24 @@ def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler |
         parser.CommentHandler = unusual.mark
         parser.StartCdataSectionHandler = unusual.mark
         parser.ProcessingInstructionHandler = unusual.mark
+    return parser
+
+
+def _inflate(path: Path, archive: zipfile.ZipFile, info: zipfile.ZipInfo,
+             limits: ReadLimits) -> bytes:
+    """The bytes of a part small enough to be held whole (`_WHOLE_BYTES`), within the
+    size limit (raises what `_part_errors` turns into one line)."""
+    with archive.open(info) as member:  # never more than its entry's size
+        data = member.read(limits.max_part_bytes + 1)
+    _refuse_larger(path, info.filename, len(data), limits)
+    return data
+
+
+@contextlib.contextmanager
+def _part_errors(path: Path, part: str) -> Iterator[None]:
+    """A fault met inflating or parsing ``part`` as one line naming the file."""
     try:
-        info = archive.getinfo(part)
-        with archive.open(info) as member:
-            if info.file_size <= _WHOLE_BYTES:
-                data = member.read(_WHOLE_BYTES + 1)
-                _refuse_larger(path, part, len(data), limits)
-                parser.Parse(data, True)
-                return data if keep else b""
-            total = 0
-            kept = bytearray()
-            while chunk := member.read(_CHUNK):
-                total += len(chunk)
-                if keep:
-                    kept += chunk
-                _refuse_larger(path, part, total, limits)
-                parser.Parse(chunk, False)
-            parser.Parse(b"", True)
-        return bytes(kept)
+        yield
     except expat.ExpatError as exc:
         _raise(WorkbookParseError, path, f"malformed XML in {one_line(part)} ({one_line(exc)})",
                "open it in Excel or LibreOffice and save it again")
@@ -270,6 +294,42 @@ def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler |
     except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, RuntimeError) as exc:
         _raise(CorruptArchiveError, path, f"member {one_line(part)!r} is damaged ({one_line(exc)})",
                "save the workbook again and resubmit the complete file")
+
+
+_REMEMBERED: dict[tuple[str, bytes, ReadLimits], Any] = {}
+_REMEMBERED_BYTES = 256 * 1024
+"""A part up to this size parsed by `_remembered` is remembered by its bytes."""
+_REMEMBERED_PARTS = 32
+
+
+def _remembered(path: Path, archive: zipfile.ZipFile, part: str, limits: ReadLimits,
+                handler: Callable[[], _Handler], result: Callable[[Any], Any]) -> Any:
+    """``result`` (immutable) of the ``handler`` that parsed ``part``.
+
+    The workbook part and its relationships are the same bytes in every file of a class
+    (a spreadsheet that saves a file again writes them anew, the same in its files), so
+    what their parse gave is remembered by their bytes and limits: a part of the same
+    bytes is inflated, its size limit held, and not parsed again.  Parsing is a function
+    of the bytes and the limits; a part that is refused is not remembered."""
+    with _part_errors(path, part):
+        info = archive.getinfo(part)
+    if info.file_size > _REMEMBERED_BYTES:
+        parsing = handler()
+        _stream(path, archive, part, parsing, limits)
+        return result(parsing)
+    with _part_errors(path, part):
+        data = _inflate(path, archive, info, limits)
+    key = (part, data, limits)
+    found = _REMEMBERED.get(key)
+    if found is None:
+        parsing = handler()
+        with _part_errors(path, part):
+            _parser(path, part, parsing, None).Parse(data, True)
+        found = result(parsing)
+        if len(_REMEMBERED) >= _REMEMBERED_PARTS:
+            _REMEMBERED.clear()
+        _REMEMBERED[key] = found
+    return found
 
 
 _WHOLE_BYTES = 2 * 1024 * 1024
@@ -358,6 +418,8 @@ class _WorkbookPart(_Handler):
 
 
 class _Relationships(_Handler):
+    """A ``.rels`` part: relationship id → target, internal ones only."""
+
     def __init__(self) -> None:
         self.targets: dict[str, str] = {}
 
@@ -987,6 +1049,17 @@ class SubmissionCells:
         return out or None
 
 
+def _sheets_and_names(book: _WorkbookPart) -> tuple[tuple[tuple[str, str], ...],
+                                                   tuple[tuple[str, tuple[_Name, ...]], ...]]:
+    """The sheets (name, relationship id) and the defined names, by name in the order
+    first met (print areas and titles left out), of a parsed workbook part."""
+    names: dict[str, list[_Name]] = {}
+    for name, scope, text in book.names:
+        if not name.startswith("_xlnm."):
+            names.setdefault(name, []).append(_named(scope, text))
+    return tuple(book.sheets), tuple((name, tuple(found)) for name, found in names.items())
+
+
 @functools.lru_cache(maxsize=16_384)
 def _named(scope: int | None, text: str) -> _Name:
     """A defined name's scope and areas (the same names recur in every file)."""
@@ -1088,25 +1161,21 @@ class _Package:
         self.archive = archive
         self.members = set(self.archive.namelist())
         self.checked: dict[str, tuple[bytes, bool]] = {}
-        book = _WorkbookPart(path, limits)
-        _stream(path, self.archive, workbook_part, book, limits)
-        rels = _Relationships()
+        sheets, names = _remembered(path, self.archive, workbook_part, limits,
+                                    lambda: _WorkbookPart(path, limits), _sheets_and_names)
         rels_part = _rels_of(workbook_part)
-        if rels_part in self.members:
-            _stream(path, self.archive, rels_part, rels, limits)
-        self.sheetnames = [name for name, _ in book.sheets]
+        targets = dict(_remembered(path, self.archive, rels_part, limits, _Relationships,
+                                   lambda rels: tuple(rels.targets.items()))
+                       if rels_part in self.members else ())
+        self.sheetnames = [name for name, _ in sheets]
         self.sheet_parts: dict[str, str] = {}
-        for sheet, rid in book.sheets:
-            target = rels.targets.get(rid)
+        for sheet, rid in sheets:
+            target = targets.get(rid)
             part = _part_path(workbook_part, target) if target else None
             if part is not None and part in self.members:
                 self.sheet_parts.setdefault(sheet, part)  # a sheet without its part is empty
-        self.names: dict[str, list[_Name]] = {}
-        for name, scope, text in book.names:
-            if name.startswith("_xlnm."):
-                continue
-            self.names.setdefault(name, []).append(_named(scope, text))
-        self.shared = next((_part_path(workbook_part, t) for t in rels.targets.values()
+        self.names: dict[str, list[_Name]] = {name: list(found) for name, found in names}
+        self.shared = next((_part_path(workbook_part, t) for t in targets.values()
                             if t.endswith("sharedStrings.xml")), "xl/sharedStrings.xml")
 
     def read(self, wanted: dict[str, set[str]]) -> dict[str, dict[str, NamedCell]]:

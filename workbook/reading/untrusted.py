@@ -12,6 +12,7 @@ file, says what is wrong and what to do; see ``docs/security.md``.
 
 from __future__ import annotations
 
+import functools
 import io
 import unicodedata
 import warnings
@@ -384,7 +385,7 @@ def _check_package(path: Path, archive: zipfile.ZipFile) -> tuple[str, dict[str,
               "open the original in a spreadsheet and save it as .xlsx")
     raw = archive.read("[Content_Types].xml")
     _refuse_dtd(path, "[Content_Types].xml", raw)
-    types, defaults = _content_types(raw) or _content_types_defused(path, raw)
+    types, defaults = _remembered_content_types(raw) or _content_types_defused(path, raw)
     part = next((name for name, kind in types.items() if kind in _WORKBOOK_TYPES), None)
     if part is None and defaults & set(_WORKBOOK_TYPES):
         part = "xl/workbook.xml"
@@ -438,6 +439,24 @@ def _content_types(raw: bytes) -> _ContentTypes | None:
     except (expat.ExpatError, _NotPlain):
         return None
     return types, defaults
+
+
+_REMEMBERED_BYTES = 256 * 1024
+
+
+def _remembered_content_types(raw: bytes) -> _ContentTypes | None:
+    """`_content_types`, remembered by the bytes of a small part (every file of a class
+    holds the same)."""
+    if len(raw) > _REMEMBERED_BYTES:
+        return _content_types(raw)
+    found = _content_types_of(raw)
+    return None if found is None else (dict(found[0]), set(found[1]))
+
+
+@functools.lru_cache(maxsize=32)
+def _content_types_of(raw: bytes) -> tuple[tuple[tuple[str, str], ...], frozenset[str]] | None:
+    found = _content_types(raw)
+    return None if found is None else (tuple(found[0].items()), frozenset(found[1]))
 
 
 def _content_types_defused(path: Path, raw: bytes) -> _ContentTypes:
