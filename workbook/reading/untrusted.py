@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import io
+import os
 import unicodedata
 import warnings
 import zipfile
@@ -267,7 +268,13 @@ def _fail(cls: type[SubmissionError], path: Path, fault: str, todo: str) -> NoRe
 def _read_bytes(path: Path, limits: ZipLimits) -> bytes:
     try:
         with path.open("rb") as handle:
-            data = handle.read(limits.max_file_bytes + 1)
+            most = limits.max_file_bytes + 1
+            # A buffer the size the file has, not the largest allowed; the rest when it
+            # holds more than its size says (a pipe, a file that grew).
+            size = os.fstat(handle.fileno()).st_size
+            data = handle.read(min(size + 1, most))
+            if size < len(data) < most:
+                data += handle.read(most - len(data))
     except FileNotFoundError:
         _fail(UnreadableFileError, path, "no such file", "check the path")
     except IsADirectoryError:
