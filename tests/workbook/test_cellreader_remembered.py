@@ -20,6 +20,7 @@ from workbook.reading.submission import named_cells
 def parses(monkeypatch):
     """The parts parsed by expat's callbacks, in order, with the memory emptied first."""
     monkeypatch.setattr(cellreader, "_REMEMBERED", {})
+    monkeypatch.setattr(cellreader, "_WANTED", {})
     seen: list[str] = []
     real = cellreader._parser
 
@@ -107,3 +108,25 @@ def test_the_memory_is_bounded(tmp_path, parses, monkeypatch):
         wb.save(path)
         assert _answer(path)[1] == i
         assert len(cellreader._REMEMBERED) <= 3
+
+
+def test_names_read_later_in_one_file_are_not_read_in_another(tmp_path, parses):
+    def make(name, a1, a2):
+        path = tmp_path / name
+        wb = openpyxl.load_workbook(hostile.make_good_xlsx(tmp_path, f"_{name}", value=a1))
+        wb["Data"]["A2"] = a2
+        wb.defined_names["other"] = DefinedName("other", attr_text="Data!$A$2")
+        wb.save(path)
+        return path
+
+    first, second = make("first.xlsx", 1.0, 2.0), make("second.xlsx", 3.0, 4.0)
+    book1 = read_named_cells(first, names=["answer"])
+    book2 = read_named_cells(second, names=["answer"])
+    assert len(parses) == 2 and len(cellreader._WANTED) == 1  # the second remembered all
+    assert named_cells(book1, "other")[0][2].value == 2.0
+    assert "A2" in book1._read["Data"] and "A2" not in book2._read["Data"]
+    assert "other" in book1._loaded and "other" not in book2._loaded
+    assert [named_cells(b, n)[0][2].value for b in (book2, book1) for n in ("answer", "other")] \
+        == [3.0, 4.0, 1.0, 2.0]
+    third = read_named_cells(first, names=["answer"])
+    assert "A2" not in third._read["Data"] and third["Data"]["A2"].value == 2.0

@@ -1033,8 +1033,8 @@ class SubmissionCells:
             wanted = _wanted_by_sheet({name: [chosen]}, self.limits, self.path)
             for sheet, found in self._reader.read(wanted).items():
                 self._cells.setdefault(sheet, {}).update(found)
-            for sheet, coordinates in wanted.items():
-                self._read.setdefault(sheet, set()).update(coordinates)
+            for sheet, coordinates in wanted.items():  # a frozenset when read first
+                self._read[sheet] = self._read.get(sheet, frozenset()).union(coordinates)
         out = []
         for sheet, area in chosen.areas:
             if sheet not in self.sheetnames:
@@ -1175,6 +1175,7 @@ class _Package:
             if part is not None and part in self.members:
                 self.sheet_parts.setdefault(sheet, part)  # a sheet without its part is empty
         self.names: dict[str, list[_Name]] = {name: list(found) for name, found in names}
+        self.parsed_names = names  # the same object for every file of these bytes
         self.shared = next((_part_path(workbook_part, t) for t in targets.values()
                             if t.endswith("sharedStrings.xml")), "xl/sharedStrings.xml")
 
@@ -1222,14 +1223,36 @@ def read_named_cells(path: str | Path, *, names: Collection[str] | None = None,
     # max_part_bytes, with their CRC checked and DTDs refused by the parser itself.
     package = check_untrusted_package(path, zip_limits, scan=False)
     reader = _Package(path, package.archive, package.workbook_part, limits, formulas)
-    chosen = reader.names if names is None else \
-        {n: reader.names[n] for n in names if n in reader.names}
-    wanted = _wanted_by_sheet(chosen, limits, path)
+    chosen, wanted = _wanted_first(reader, names, limits, path)
     cells = reader.read(wanted)
     properties = _read_custom(path, reader.archive, package.content_types, reader.members,
                               limits)
     return SubmissionCells(path, reader.sheetnames, reader.names, cells, properties, limits,
-                           reader=reader, loaded=set(chosen), read=wanted)
+                           reader=reader, loaded=set(chosen), read=dict(wanted))
+
+
+_WANTED: dict[tuple[int, tuple[str, ...] | None, ReadLimits], Any] = {}
+_WANTED_KEPT = 32
+
+
+def _wanted_first(reader: _Package, names: Collection[str] | None, limits: ReadLimits,
+                  path: Path) -> tuple[frozenset[str], dict[str, frozenset[str]]]:
+    """The names read first (``names`` that the file holds, else all) and the cells they
+    cover, by sheet; remembered for the defined names of a remembered workbook part
+    (`_remembered`), whose every file asks for the same."""
+    key = (id(reader.parsed_names), None if names is None else tuple(names), limits)
+    found = _WANTED.get(key)
+    if found is not None and found[0] is reader.parsed_names:
+        return found[1], found[2]
+    chosen = reader.names if names is None else \
+        {n: reader.names[n] for n in names if n in reader.names}
+    wanted = {sheet: frozenset(coordinates)
+              for sheet, coordinates in _wanted_by_sheet(chosen, limits, path).items()}
+    if len(_WANTED) >= _WANTED_KEPT:
+        _WANTED.clear()
+    # the parsed names are kept with their key, so that its id is not another's
+    _WANTED[key] = (reader.parsed_names, frozenset(chosen), wanted)
+    return frozenset(chosen), wanted
 
 
 def _read_custom(path: Path, archive: zipfile.ZipFile, types: dict[str, str],
