@@ -251,14 +251,14 @@ def _parser(path: Path, part: str, handler: _Handler | None,
             unusual: _Unusual | None) -> Any:
     """An expat parser that refuses DTDs and entities, calling ``handler``."""
     parser = expat.ParserCreate()
-    parser.buffer_text = True
-    parser.buffer_size = _CHUNK
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     forbid = _forbid(path, part)
     parser.StartDoctypeDeclHandler = forbid
     parser.EntityDeclHandler = forbid
     parser.ExternalEntityRefHandler = forbid
-    if handler is not None:
+    if handler is not None:  # without one, no text is passed on, and none is buffered
+        parser.buffer_text = True
+        parser.buffer_size = _CHUNK
         parser.StartElementHandler = handler.start
         parser.EndElementHandler = handler.end
         parser.CharacterDataHandler = handler.text
