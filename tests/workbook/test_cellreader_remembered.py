@@ -130,3 +130,21 @@ def test_names_read_later_in_one_file_are_not_read_in_another(tmp_path, parses):
         == [3.0, 4.0, 1.0, 2.0]
     third = read_named_cells(first, names=["answer"])
     assert "A2" not in third._read["Data"] and third["Data"]["A2"].value == 2.0
+
+
+def test_what_a_file_asks_for_is_kept_only_when_small(tmp_path, parses):
+    """A name over 50 000 cells (within the limits) is read, and nothing of its size is
+    kept for the next file: a process reading file after file stays small."""
+    path = tmp_path / "large.xlsx"
+    wb = openpyxl.load_workbook(hostile.make_good_xlsx(tmp_path, "_large.xlsx", value=2.5))
+    wb.defined_names["large"] = DefinedName("large", attr_text="Data!$A$1:$E$10000")
+    wb.save(path)
+    cellreader._small_area_coordinates.cache_clear()
+    book = read_named_cells(path)
+    cells = named_cells(book, "large")
+    assert len(cells) == 50_000 and cells[0][2].value == 2.5 and cells[-1][2].value is None
+    assert cellreader._WANTED == {}
+    kept = cellreader._small_area_coordinates.cache_info().currsize
+    assert kept == 1  # the one cell of "answer", not the 50 000 of "large"
+    assert cellreader.area_coordinates((1, 1, 10000, 5)) == tuple(
+        f"{col}{row}" for row in range(1, 10001) for col in "ABCDE")

@@ -297,9 +297,10 @@ def _part_errors(path: Path, part: str) -> Iterator[None]:
 
 
 _REMEMBERED: dict[tuple[str, bytes, ReadLimits], Any] = {}
-_REMEMBERED_BYTES = 256 * 1024
-"""A part up to this size parsed by `_remembered` is remembered by its bytes."""
-_REMEMBERED_PARTS = 32
+_REMEMBERED_BYTES = 64 * 1024
+"""A part up to this size parsed by `_remembered` is remembered by its bytes (an
+exercise's workbook part is about 14 KB): what a process keeps stays a few MB."""
+_REMEMBERED_PARTS = 16
 
 
 def _remembered(path: Path, archive: zipfile.ZipFile, part: str, limits: ReadLimits,
@@ -546,8 +547,9 @@ _CELL_REF = re.compile(rb'<c r="([A-Z]{1,3}[0-9]{1,7})"')
 _PLAIN_CELL = re.compile(rb'<c r="([A-Z]{1,3}[0-9]{1,7})"([^>]*?)(?:(/)>|>(.*?)</c\s*>)', re.S)
 
 
-@functools.lru_cache(maxsize=256)
 def _as_bytes(wanted: frozenset[str]) -> frozenset[bytes]:
+    # not remembered: these are the sets of more cells than a pattern takes, up to
+    # max_wanted_cells, which a process reading file after file must not keep
     return frozenset(ref.encode("ascii", "replace") for ref in wanted)
 
 
@@ -1121,9 +1123,23 @@ def _wanted_by_sheet(names: dict[str, list[_Name]], limits: ReadLimits,
     return wanted
 
 
-@functools.lru_cache(maxsize=4096)
 def area_coordinates(area: tuple[int, int, int, int]) -> tuple[str, ...]:
-    """The coordinates of an area, row by row (the same areas recur in every file)."""
+    """The coordinates of an area, row by row; those of a small area are remembered (the
+    same areas recur in every file), a large one's are not kept from file to file."""
+    if area_size(area) <= _KEPT_AREA_CELLS:
+        return _small_area_coordinates(area)
+    return _coordinates(area)
+
+
+_KEPT_AREA_CELLS = 4096
+
+
+@functools.lru_cache(maxsize=4096)
+def _small_area_coordinates(area: tuple[int, int, int, int]) -> tuple[str, ...]:
+    return _coordinates(area)
+
+
+def _coordinates(area: tuple[int, int, int, int]) -> tuple[str, ...]:
     r1, c1, r2, c2 = area
     letters = [column_letters(c) for c in range(c1, c2 + 1)]
     return tuple(f"{col}{r}" for r in range(r1, r2 + 1) for col in letters)
@@ -1232,7 +1248,10 @@ def read_named_cells(path: str | Path, *, names: Collection[str] | None = None,
 
 
 _WANTED: dict[tuple[int, tuple[str, ...] | None, ReadLimits], Any] = {}
-_WANTED_KEPT = 32
+_WANTED_KEPT = 16
+_WANTED_CELLS_KEPT = 20_000
+"""The cells of a file asked for first are remembered up to this many (an exercise's
+are about 600), so that what a process keeps from file to file stays small."""
 
 
 def _wanted_first(reader: _Package, names: Collection[str] | None, limits: ReadLimits,
@@ -1248,10 +1267,11 @@ def _wanted_first(reader: _Package, names: Collection[str] | None, limits: ReadL
         {n: reader.names[n] for n in names if n in reader.names}
     wanted = {sheet: frozenset(coordinates)
               for sheet, coordinates in _wanted_by_sheet(chosen, limits, path).items()}
-    if len(_WANTED) >= _WANTED_KEPT:
-        _WANTED.clear()
-    # the parsed names are kept with their key, so that its id is not another's
-    _WANTED[key] = (reader.parsed_names, frozenset(chosen), wanted)
+    if sum(map(len, wanted.values())) <= _WANTED_CELLS_KEPT:
+        if len(_WANTED) >= _WANTED_KEPT:
+            _WANTED.clear()
+        # the parsed names are kept with their key, so that its id is not another's
+        _WANTED[key] = (reader.parsed_names, frozenset(chosen), wanted)
     return frozenset(chosen), wanted
 
 

@@ -448,7 +448,7 @@ def _content_types(raw: bytes) -> _ContentTypes | None:
     return types, defaults
 
 
-_REMEMBERED_BYTES = 256 * 1024
+_REMEMBERED_BYTES = 64 * 1024
 
 
 def _remembered_content_types(raw: bytes) -> _ContentTypes | None:
@@ -460,7 +460,7 @@ def _remembered_content_types(raw: bytes) -> _ContentTypes | None:
     return None if found is None else (dict(found[0]), set(found[1]))
 
 
-@functools.lru_cache(maxsize=32)
+@functools.lru_cache(maxsize=16)
 def _content_types_of(raw: bytes) -> tuple[tuple[tuple[str, str], ...], frozenset[str]] | None:
     found = _content_types(raw)
     return None if found is None else (tuple(found[0].items()), frozenset(found[1]))
