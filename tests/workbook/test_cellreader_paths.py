@@ -94,7 +94,11 @@ def _by_callbacks(path: Path) -> dict[str, tuple[object, str, bool]]:
 
 @pytest.mark.parametrize("form", sorted(FORMS))
 @pytest.mark.parametrize("formulas", [False, True])
-def test_every_form_reads_as_the_callback_parser_reads_it(base, tmp_path, form, formulas):
+@pytest.mark.parametrize("search_first", [False, True])  # as a large part is read
+def test_every_form_reads_as_the_callback_parser_reads_it(base, tmp_path, form, formulas,
+                                                          search_first, monkeypatch):
+    if search_first:
+        monkeypatch.setattr(cellreader, "_SEARCH_FIRST_BYTES", 0)
     path = _case(base, tmp_path, FORMS[form]())
     book = read_named_cells(path, formulas=formulas)
     cells = {coordinate: cell for _, coordinate, cell in named_cells(book, "block")}

@@ -620,6 +620,7 @@ def _record(found: _Found, ref: str, kind: str, text: str | None, formula: bool)
 _NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[\t\n\r>/])')
 _PREFIXED = re.compile(rb":c")  # an element with a namespace prefix (<x:c>): rare
 _UTF16_START = (b"\xff\xfe", b"\xfe\xff", b"\x00", b"<\x00")
+_SEARCH_FIRST_BYTES = 256 * 1024
 _MIN_CELL_BYTES = 4
 """The fewest bytes a cell element takes (``<c/>``): a part shorter than this many times
 `ReadLimits.max_sheet_cells` cannot hold more cells than the limit."""
@@ -655,8 +656,14 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
         _stream(path, archive, part, scan, limits)
         return scan.found
     prefixed = _PREFIXED.search(data) is not None
-    if len(data) >= _MIN_CELL_BYTES * (limits.max_sheet_cells + 1):
-        self_named = not prefixed and _NOT_SELF_NAMED.search(data) is None
+    # A small part's cells that do not name themselves are found by the pattern of the
+    # wanted ones (`_self_named_cells`); a large part is searched for them first, so that
+    # one written last does not cost that pattern's pass before the general one, and
+    # so is a part long enough to hold more cells than the limit, which are counted.
+    counted = len(data) >= _MIN_CELL_BYTES * (limits.max_sheet_cells + 1)
+    self_named = not prefixed and (len(data) <= _SEARCH_FIRST_BYTES and not counted
+                                   or _NOT_SELF_NAMED.search(data) is None)
+    if counted:
         if self_named:
             count = data.count(b'<c r="')
         else:
@@ -666,8 +673,6 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
                 count += data.count(b"<c\t") + data.count(b"<c\n") + data.count(b"<c\r")
         if count > limits.max_sheet_cells:
             _too_many_cells(path, sheet, limits)
-    else:
-        self_named = not prefixed
     found = _self_named_cells(data, wanted, sheet, path, limits) if self_named else None
     if found is not None:
         return found
