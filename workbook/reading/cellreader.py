@@ -333,9 +333,10 @@ def _remembered(path: Path, archive: zipfile.ZipFile, part: str, limits: ReadLim
     return found
 
 
-_WHOLE_BYTES = 2 * 1024 * 1024
-"""A part up to this size is inflated in one piece: as cheap in memory as the chunks of a
-sheet, which are kept, and far cheaper in time than feeding expat piece by piece."""
+_WHOLE_BYTES = _CHUNK
+"""A part no larger than one chunk is inflated and parsed in one call, which costs expat
+less than a chunk and the end of the input apart; a larger part is fed chunk by chunk,
+so that a fault or a limit met early stops it before the rest is inflated."""
 
 
 def _refuse_larger(path: Path, part: str, size: int, limits: ReadLimits) -> None:
