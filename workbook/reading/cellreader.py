@@ -19,6 +19,7 @@ entities refused (`XmlAttackError`) on top of the DTD scan of `workbook.reading.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import html
 import math
@@ -26,7 +27,7 @@ import posixpath
 import re
 import zipfile
 import zlib
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NoReturn
@@ -219,37 +220,71 @@ class _Handler:
 
 
 def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler | None,
-            limits: ReadLimits, *, keep: bool = False) -> bytes:
+            limits: ReadLimits, *, keep: bool = False, unusual: _Unusual | None = None) -> bytes:
     """Parse ``part`` with expat, calling ``handler`` (only checking well-formedness
-    without one); return its bytes when ``keep``."""
+    without one); return its bytes when ``keep``.  ``unusual`` is told of what only the
+    callback parser reads right (see `_Unusual`).
+
+    A part of at most `_WHOLE_BYTES` (what its zip entry says; the archive gives no more
+    than that) is inflated and parsed in one piece, a larger one in chunks."""
+    parser = _parser(path, part, handler, unusual)
+    with _part_errors(path, part):
+        info = archive.getinfo(part)
+        if info.file_size <= _WHOLE_BYTES:
+            data = _inflate(path, archive, info, limits)
+            parser.Parse(data, True)
+            return data if keep else b""
+        total = 0
+        kept = bytearray()
+        with archive.open(info) as member:
+            while chunk := member.read(_CHUNK):
+                total += len(chunk)
+                if keep:
+                    kept += chunk
+                _refuse_larger(path, part, total, limits)
+                parser.Parse(chunk, False)
+            parser.Parse(b"", True)
+        return bytes(kept)
+
+
+def _parser(path: Path, part: str, handler: _Handler | None,
+            unusual: _Unusual | None) -> Any:
+    """An expat parser that refuses DTDs and entities, calling ``handler``."""
     parser = expat.ParserCreate()
-    parser.buffer_text = True
-    parser.buffer_size = _CHUNK
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     forbid = _forbid(path, part)
     parser.StartDoctypeDeclHandler = forbid
     parser.EntityDeclHandler = forbid
     parser.ExternalEntityRefHandler = forbid
-    if handler is not None:
+    if handler is not None:  # without one, no text is passed on, and none is buffered
+        parser.buffer_text = True
+        parser.buffer_size = _CHUNK
         parser.StartElementHandler = handler.start
         parser.EndElementHandler = handler.end
         parser.CharacterDataHandler = handler.text
-    total = 0
-    kept = bytearray()
+    if unusual is not None:
+        parser.XmlDeclHandler = unusual.declaration
+        parser.CommentHandler = unusual.mark
+        parser.StartCdataSectionHandler = unusual.mark
+        parser.ProcessingInstructionHandler = unusual.mark
+    return parser
+
+
+def _inflate(path: Path, archive: zipfile.ZipFile, info: zipfile.ZipInfo,
+             limits: ReadLimits) -> bytes:
+    """The bytes of a part small enough to be held whole (`_WHOLE_BYTES`), within the
+    size limit (raises what `_part_errors` turns into one line)."""
+    with archive.open(info) as member:  # never more than its entry's size
+        data = member.read(limits.max_part_bytes + 1)
+    _refuse_larger(path, info.filename, len(data), limits)
+    return data
+
+
+@contextlib.contextmanager
+def _part_errors(path: Path, part: str) -> Iterator[None]:
+    """A fault met inflating or parsing ``part`` as one line naming the file."""
     try:
-        with archive.open(part) as member:
-            while chunk := member.read(_CHUNK):
-                total += len(chunk)
-                if keep:
-                    kept += chunk
-                if total > limits.max_part_bytes:
-                    _raise(InputLimitError, path,
-                           f"{one_line(part)} is larger than "
-                           f"{limits.max_part_bytes // (1024 * 1024)} MiB",
-                           "an exercise is far smaller; resubmit the workbook saved by a spreadsheet")
-                parser.Parse(chunk, False)
-            parser.Parse(b"", True)
-        return bytes(kept)
+        yield
     except expat.ExpatError as exc:
         _raise(WorkbookParseError, path, f"malformed XML in {one_line(part)} ({one_line(exc)})",
                "open it in Excel or LibreOffice and save it again")
@@ -259,6 +294,75 @@ def _stream(path: Path, archive: zipfile.ZipFile, part: str, handler: _Handler |
     except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, RuntimeError) as exc:
         _raise(CorruptArchiveError, path, f"member {one_line(part)!r} is damaged ({one_line(exc)})",
                "save the workbook again and resubmit the complete file")
+
+
+_REMEMBERED: dict[tuple[str, bytes, ReadLimits], Any] = {}
+_REMEMBERED_BYTES = 64 * 1024
+"""A part up to this size parsed by `_remembered` is remembered by its bytes (an
+exercise's workbook part is about 14 KB): what a process keeps stays a few MB."""
+_REMEMBERED_PARTS = 16
+
+
+def _remembered(path: Path, archive: zipfile.ZipFile, part: str, limits: ReadLimits,
+                handler: Callable[[], _Handler], result: Callable[[Any], Any]) -> Any:
+    """``result`` (immutable) of the ``handler`` that parsed ``part``.
+
+    The workbook part and its relationships are the same bytes in every file of a class
+    (a spreadsheet that saves a file again writes them anew, the same in its files), so
+    what their parse gave is remembered by their bytes and limits: a part of the same
+    bytes is inflated, its size limit held, and not parsed again.  Parsing is a function
+    of the bytes and the limits; a part that is refused is not remembered."""
+    with _part_errors(path, part):
+        info = archive.getinfo(part)
+    if info.file_size > _REMEMBERED_BYTES:
+        parsing = handler()
+        _stream(path, archive, part, parsing, limits)
+        return result(parsing)
+    with _part_errors(path, part):
+        data = _inflate(path, archive, info, limits)
+    key = (part, data, limits)
+    found = _REMEMBERED.get(key)
+    if found is None:
+        parsing = handler()
+        with _part_errors(path, part):
+            _parser(path, part, parsing, None).Parse(data, True)
+        found = result(parsing)
+        if len(_REMEMBERED) >= _REMEMBERED_PARTS:
+            _REMEMBERED.clear()
+        _REMEMBERED[key] = found
+    return found
+
+
+_WHOLE_BYTES = _CHUNK
+"""A part no larger than one chunk is inflated and parsed in one call, which costs expat
+less than a chunk and the end of the input apart; a larger part is fed chunk by chunk,
+so that a fault or a limit met early stops it before the rest is inflated."""
+
+
+def _refuse_larger(path: Path, part: str, size: int, limits: ReadLimits) -> None:
+    if size > limits.max_part_bytes:
+        _raise(InputLimitError, path,
+               f"{one_line(part)} is larger than {limits.max_part_bytes // (1024 * 1024)} MiB",
+               "an exercise is far smaller; resubmit the workbook saved by a spreadsheet")
+
+
+_UTF8_NAME = re.compile(r"utf-?8", re.I)
+
+
+class _Unusual:
+    """What expat meets in a sheet that only its callbacks read right (`_SheetPart`), not
+    the search of the checked bytes: a declared encoding other than UTF-8, a comment,
+    CDATA, a processing instruction.  Spreadsheets write none of them in a sheet."""
+
+    def __init__(self) -> None:
+        self.found = False
+
+    def declaration(self, _version: str, encoding: str | None, _standalone: int) -> None:
+        if encoding is not None and _UTF8_NAME.fullmatch(encoding) is None:
+            self.found = True
+
+    def mark(self, *_args: Any) -> None:
+        self.found = True
 
 
 def _local(name: str) -> str:
@@ -295,7 +399,7 @@ class _WorkbookPart(_Handler):
                        "an exercise has far fewer; resubmit the workbook saved by a spreadsheet")
             scope = attrs.get("localSheetId")
             self._name = (attrs.get("name", ""),
-                          int(scope) if scope is not None and scope.isdigit() else None)
+                          int(scope) if scope is not None and scope.isdecimal() else None)
             self._buf, self._chars = [], 0
 
     def text(self, data: str) -> None:
@@ -316,6 +420,8 @@ class _WorkbookPart(_Handler):
 
 
 class _Relationships(_Handler):
+    """A ``.rels`` part: relationship id → target, internal ones only."""
+
     def __init__(self) -> None:
         self.targets: dict[str, str] = {}
 
@@ -442,8 +548,9 @@ _CELL_REF = re.compile(rb'<c r="([A-Z]{1,3}[0-9]{1,7})"')
 _PLAIN_CELL = re.compile(rb'<c r="([A-Z]{1,3}[0-9]{1,7})"([^>]*?)(?:(/)>|>(.*?)</c\s*>)', re.S)
 
 
-@functools.lru_cache(maxsize=256)
 def _as_bytes(wanted: frozenset[str]) -> frozenset[bytes]:
+    # not remembered: these are the sets of more cells than a pattern takes, up to
+    # max_wanted_cells, which a process reading file after file must not keep
     return frozenset(ref.encode("ascii", "replace") for ref in wanted)
 
 
@@ -483,10 +590,6 @@ _FORMULA = re.compile(rb"<" + _NS + rb"f[\s/>]")
 _VALUE = re.compile(rb"<" + _NS + rb"v(?:\s[^>]*)?>(.*?)</" + _NS + rb"v\s*>", re.S)
 _TEXT = re.compile(rb"<" + _NS + rb"t(?:\s[^>]*)?>(.*?)</" + _NS + rb"t\s*>", re.S)
 _PHONETIC = re.compile(rb"<" + _NS + rb"rPh\b.*?</" + _NS + rb"rPh\s*>", re.S)
-# What only the full parser reads right: other encodings, CDATA, comments, instructions
-# after the declaration. Spreadsheets write none of them in a sheet.
-_UNUSUAL = re.compile(rb"<!\[CDATA\[|<!--|<\?(?!xml\s)")
-
 
 class _Found(dict):
     """The wanted cells of a sheet, coordinate → `NamedCell`; ``shared`` holds the cells
@@ -515,7 +618,13 @@ def _record(found: _Found, ref: str, kind: str, text: str | None, formula: bool)
 
 # A cell element that does not begin with r="…" (no r, or another attribute first):
 # where none is, every cell names itself as spreadsheets write them.
-_NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[>/])')
+_NOT_SELF_NAMED = re.compile(rb'<c(?: (?!r=")|[\t\n\r>/])')
+_PREFIXED = re.compile(rb":c")  # an element with a namespace prefix (<x:c>): rare
+_UTF16_START = (b"\xff\xfe", b"\xfe\xff", b"\x00", b"<\x00")
+_SEARCH_FIRST_BYTES = 256 * 1024
+_MIN_CELL_BYTES = 4
+"""The fewest bytes a cell element takes (``<c/>``): a part shorter than this many times
+`ReadLimits.max_sheet_cells` cannot hold more cells than the limit."""
 _KEEP_PART_BYTES = 2 * 1024 * 1024
 """A checked sheet part up to this size is kept for a second read of its sheet."""
 _KEEP_TOTAL_BYTES = 8 * 1024 * 1024
@@ -523,41 +632,51 @@ _KEEP_TOTAL_BYTES = 8 * 1024 * 1024
 
 def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
                 wanted: set[str], limits: ReadLimits,
-                checked: dict[str, bytes] | None = None) -> _Found:
+                checked: dict[str, tuple[bytes, bool]] | None = None) -> _Found:
     """The wanted cells of one sheet part, by coordinate.
 
     expat checks the whole part first (well-formed, no DTD), without a callback per
     element; the cells are then found in the checked bytes by their tags, which costs a
     fraction of a callback per element.  A part in another encoding than UTF-8 or with
-    CDATA, comments or processing instructions goes through expat's callbacks
-    (`_SheetPart`) instead.  ``checked`` keeps the checked bytes of small parts (part →
-    bytes), so a second read of a sheet is not inflated and checked again.
+    CDATA, comments or processing instructions (expat says so, `_Unusual`) goes through
+    expat's callbacks (`_SheetPart`) instead.  ``checked`` keeps the checked bytes of small
+    parts and whether they are plain (part → (bytes, plain)), so a second read of a sheet
+    is not inflated and checked again.
     """
-    data = checked.get(part) if checked is not None else None
-    if data is None:
-        data = _stream(path, archive, part, None, limits, keep=True)
+    entry = checked.get(part) if checked is not None else None
+    if entry is None:
+        unusual = _Unusual()
+        data = _stream(path, archive, part, None, limits, keep=True, unusual=unusual)
+        entry = data, not unusual.found and not data.startswith(_UTF16_START)
         if checked is not None and len(data) <= _KEEP_PART_BYTES and \
-                sum(map(len, checked.values())) + len(data) <= _KEEP_TOTAL_BYTES:
-            checked[part] = data
-    head = data[:200]
-    utf8 = not head.startswith((b"\xff\xfe", b"\xfe\xff")) and (
-        b"encoding" not in head.split(b"?>", 1)[0]
-        or re.search(rb"encoding\s*=\s*[\"']utf-?8[\"']", head, re.I) is not None)
-    if not utf8 or _UNUSUAL.search(data, 5):
+                sum(len(d) for d, _ in checked.values()) + len(data) <= _KEEP_TOTAL_BYTES:
+            checked[part] = entry
+    data, plain = entry
+    if not plain:
         scan = _SheetPart(path, sheet, wanted, limits)
         _stream(path, archive, part, scan, limits)
         return scan.found
-    prefixed = b":c" in data  # elements with a namespace prefix (<x:c>): rare
-    self_named = not prefixed and _NOT_SELF_NAMED.search(data) is None
-    if self_named:
-        count = data.count(b'<c r="')
-    else:
-        count = len(_ANY_CELL.findall(data)) if prefixed else \
-            data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
-    if count > limits.max_sheet_cells:
-        _too_many_cells(path, sheet, limits)
-    if self_named:
-        return _self_named_cells(data, wanted, sheet, path, limits)
+    prefixed = _PREFIXED.search(data) is not None
+    # A small part's cells that do not name themselves are found by the pattern of the
+    # wanted ones (`_self_named_cells`); a large part is searched for them first, so that
+    # one written last does not cost that pattern's pass before the general one, and
+    # so is a part long enough to hold more cells than the limit, which are counted.
+    counted = len(data) >= _MIN_CELL_BYTES * (limits.max_sheet_cells + 1)
+    self_named = not prefixed and (len(data) <= _SEARCH_FIRST_BYTES and not counted
+                                   or _NOT_SELF_NAMED.search(data) is None)
+    if counted:
+        if self_named:
+            count = data.count(b'<c r="')
+        else:
+            count = len(_ANY_CELL.findall(data)) if prefixed else \
+                data.count(b"<c ") + data.count(b"<c>") + data.count(b"<c/")
+            if count <= limits.max_sheet_cells and not prefixed:
+                count += data.count(b"<c\t") + data.count(b"<c\n") + data.count(b"<c\r")
+        if count > limits.max_sheet_cells:
+            _too_many_cells(path, sheet, limits)
+    found = _self_named_cells(data, wanted, sheet, path, limits) if self_named else None
+    if found is not None:
+        return found
     found = _Found()
     for m, ref in _cells_in_order(data, wanted):
         _keep(found, ref, m.group(2), m.group(3), _content(data, m), sheet, path, limits)
@@ -565,47 +684,56 @@ def _scan_sheet(path: Path, archive: zipfile.ZipFile, part: str, sheet: str,
 
 
 def _self_named_cells(data: bytes, wanted: set[str], sheet: str, path: Path,
-                      limits: ReadLimits) -> _Found:
+                      limits: ReadLimits) -> _Found | None:
     """The wanted cells of a sheet whose every cell names itself first (``<c r="C5"``), as
-    every spreadsheet writes: one pattern of the wanted coordinates finds them, so the
-    cells not wanted are passed over by the regular-expression engine, and a plain
-    number (``<c r="C5" s="3" t="n"><v>1.5</v></c>``) is taken without more parsing.  A
-    cell inside a cell (never written by a spreadsheet) sends the sheet to the search
-    cell by cell, which reads such a cell as it always did."""
+    every spreadsheet writes; None when a cell does not (then the cells are found in
+    document order, `_cells_in_order`).  One pattern of the wanted coordinates finds them,
+    so the cells not wanted are passed over by the regular-expression engine, and a plain
+    number (``<c r="C5" s="3" t="n"><v>1.5</v></c>``) is taken without more parsing; the
+    same pattern stops at a cell that does not name itself.  A cell inside a cell (never
+    written by a spreadsheet) sends the sheet to the search cell by cell, which reads
+    such a cell as it always did."""
     if isinstance(wanted, _AllCells):
         pattern = _ANY_CELL_PATTERN
     elif len(wanted) <= _PATTERN_MAX_CELLS:
         pattern = _wanted_cells_pattern(frozenset(wanted))
-    else:
+    elif _NOT_SELF_NAMED.search(data) is None:
         return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+    else:
+        return None
     found = _Found()
     longest = limits.max_string_chars
+    isfinite = math.isfinite
     for cell in pattern.finditer(data):
         ref, number, attrs, empty, inner = cell.groups()
         if number is not None and len(number) <= longest:  # no more characters than bytes
             coordinate = ref.decode("ascii")
-            value = _decimal(number)
+            value = None
+            if b"." in number:  # a decimal, read from its bytes as `_number` reads its text
+                try:
+                    value = float(number)
+                except ValueError:
+                    pass
+                else:
+                    if not isfinite(value):
+                        value = None
+            # an integer keeps its type; what float() refuses, `_number` reads in its words
             found[coordinate] = NamedCell(coordinate, _number(number.decode("utf-8", "replace"))
                                           if value is None else value)
             continue
+        if ref is None:
+            return None  # a cell that does not name itself
         if number is not None:  # too long: the general path refuses it in its words
             attrs, inner = b"", b"<v>" + number + b"</v>"
-        elif inner is not None and b'<c r="' in inner:
-            return _self_named_cells_by_search(data, wanted, sheet, path, limits)
+        elif inner is not None and b"<c" in inner:
+            if _NOT_SELF_NAMED.search(inner) is not None:
+                return None
+            if b'<c r="' in inner:
+                if _NOT_SELF_NAMED.search(data) is not None:
+                    return None
+                return _self_named_cells_by_search(data, wanted, sheet, path, limits)
         _keep(found, ref.decode("ascii"), attrs, empty, inner or b"", sheet, path, limits)
     return found
-
-
-def _decimal(text: bytes) -> float | None:
-    """What `_number` makes of a saved number written with a decimal point (the usual
-    answer), read from its bytes; None for anything else, which `_number` reads."""
-    if b"." not in text:
-        return None  # an integer keeps its type, and a text without a point is not one
-    try:
-        value = float(text)
-    except ValueError:
-        return None
-    return value if math.isfinite(value) else None
 
 
 _PATTERN_MAX_CELLS = 4096
@@ -615,9 +743,11 @@ by one pattern of their coordinates; more, by a set lookup per cell."""
 
 def _cell_pattern(coordinates: bytes) -> re.Pattern[bytes]:
     """A cell at one of ``coordinates`` (a pattern): (coordinate, the text of a plain
-    number's ``<v>``, else attributes, '/' when empty, content)."""
-    return re.compile(rb'<c r="(' + coordinates + rb')"(?:(?: s="[0-9]+")?(?: t="n")?>'
-                      rb'<v>([^<&]*)</v></c>|([^>]*?)(?:(/)>|>(.*?)</c\s*>))', re.S)
+    number's ``<v>``, else attributes, '/' when empty, content); or a cell that does not
+    name itself first, every group None."""
+    return re.compile(rb'<c(?: r="(' + coordinates + rb')"(?:(?: s="[0-9]+")?(?: t="n")?>'
+                      rb'<v>([^<&]*)</v></c>|([^>]*?)(?:(/)>|>(.*?)</c\s*>))'
+                      rb'|(?: (?!r=")|[\t\n\r>/]))', re.S)
 
 
 _ANY_CELL_PATTERN = _cell_pattern(rb"[A-Z]{1,3}[0-9]{1,7}")
@@ -911,8 +1041,8 @@ class SubmissionCells:
             wanted = _wanted_by_sheet({name: [chosen]}, self.limits, self.path)
             for sheet, found in self._reader.read(wanted).items():
                 self._cells.setdefault(sheet, {}).update(found)
-            for sheet, coordinates in wanted.items():
-                self._read.setdefault(sheet, set()).update(coordinates)
+            for sheet, coordinates in wanted.items():  # a frozenset when read first
+                self._read[sheet] = self._read.get(sheet, frozenset()).union(coordinates)
         out = []
         for sheet, area in chosen.areas:
             if sheet not in self.sheetnames:
@@ -925,6 +1055,24 @@ class SubmissionCells:
                     known = self._cells.get(sheet, {})
                 out.append((sheet, coordinate, found))
         return out or None
+
+
+def _sheets_and_names(book: _WorkbookPart) -> tuple[tuple[tuple[str, str], ...],
+                                                   tuple[tuple[str, tuple[_Name, ...]], ...]]:
+    """The sheets (name, relationship id) and the defined names, by name in the order
+    first met (print areas and titles left out), of a parsed workbook part."""
+    names: dict[str, list[_Name]] = {}
+    for name, scope, text in book.names:
+        if not name.startswith("_xlnm."):
+            names.setdefault(name, []).append(_named(scope, text))
+    return tuple(book.sheets), tuple((name, tuple(found)) for name, found in names.items())
+
+
+@functools.lru_cache(maxsize=16_384)
+def _named(scope: int | None, text: str) -> _Name:
+    """A defined name's scope and areas (the same names recur in every file)."""
+    areas = parse_destinations(text)
+    return _Name(scope, areas, sum(area_size(a) for _, a in areas) if areas else 0)
 
 
 def _chosen(candidates: list[_Name]) -> _Name:
@@ -981,9 +1129,23 @@ def _wanted_by_sheet(names: dict[str, list[_Name]], limits: ReadLimits,
     return wanted
 
 
-@functools.lru_cache(maxsize=4096)
 def area_coordinates(area: tuple[int, int, int, int]) -> tuple[str, ...]:
-    """The coordinates of an area, row by row (the same areas recur in every file)."""
+    """The coordinates of an area, row by row; those of a small area are remembered (the
+    same areas recur in every file), a large one's are not kept from file to file."""
+    if area_size(area) <= _KEPT_AREA_CELLS:
+        return _small_area_coordinates(area)
+    return _coordinates(area)
+
+
+_KEPT_AREA_CELLS = 4096
+
+
+@functools.lru_cache(maxsize=4096)
+def _small_area_coordinates(area: tuple[int, int, int, int]) -> tuple[str, ...]:
+    return _coordinates(area)
+
+
+def _coordinates(area: tuple[int, int, int, int]) -> tuple[str, ...]:
     r1, c1, r2, c2 = area
     letters = [column_letters(c) for c in range(c1, c2 + 1)]
     return tuple(f"{col}{r}" for r in range(r1, r2 + 1) for col in letters)
@@ -1020,28 +1182,23 @@ class _Package:
         self.path, self.limits, self.formulas = path, limits, formulas
         self.archive = archive
         self.members = set(self.archive.namelist())
-        self.checked: dict[str, bytes] = {}
-        book = _WorkbookPart(path, limits)
-        _stream(path, self.archive, workbook_part, book, limits)
-        rels = _Relationships()
+        self.checked: dict[str, tuple[bytes, bool]] = {}
+        sheets, names = _remembered(path, self.archive, workbook_part, limits,
+                                    lambda: _WorkbookPart(path, limits), _sheets_and_names)
         rels_part = _rels_of(workbook_part)
-        if rels_part in self.members:
-            _stream(path, self.archive, rels_part, rels, limits)
-        self.sheetnames = [name for name, _ in book.sheets]
+        targets = dict(_remembered(path, self.archive, rels_part, limits, _Relationships,
+                                   lambda rels: tuple(rels.targets.items()))
+                       if rels_part in self.members else ())
+        self.sheetnames = [name for name, _ in sheets]
         self.sheet_parts: dict[str, str] = {}
-        for sheet, rid in book.sheets:
-            target = rels.targets.get(rid)
+        for sheet, rid in sheets:
+            target = targets.get(rid)
             part = _part_path(workbook_part, target) if target else None
             if part is not None and part in self.members:
                 self.sheet_parts.setdefault(sheet, part)  # a sheet without its part is empty
-        self.names: dict[str, list[_Name]] = {}
-        for name, scope, text in book.names:
-            if name.startswith("_xlnm."):
-                continue
-            areas = parse_destinations(text)
-            size = sum(area_size(a) for _, a in areas) if areas else 0
-            self.names.setdefault(name, []).append(_Name(scope, areas, size))
-        self.shared = next((_part_path(workbook_part, t) for t in rels.targets.values()
+        self.names: dict[str, list[_Name]] = {name: list(found) for name, found in names}
+        self.parsed_names = names  # the same object for every file of these bytes
+        self.shared = next((_part_path(workbook_part, t) for t in targets.values()
                             if t.endswith("sharedStrings.xml")), "xl/sharedStrings.xml")
 
     def read(self, wanted: dict[str, set[str]]) -> dict[str, dict[str, NamedCell]]:
@@ -1088,14 +1245,40 @@ def read_named_cells(path: str | Path, *, names: Collection[str] | None = None,
     # max_part_bytes, with their CRC checked and DTDs refused by the parser itself.
     package = check_untrusted_package(path, zip_limits, scan=False)
     reader = _Package(path, package.archive, package.workbook_part, limits, formulas)
-    chosen = reader.names if names is None else \
-        {n: reader.names[n] for n in names if n in reader.names}
-    wanted = _wanted_by_sheet(chosen, limits, path)
+    chosen, wanted = _wanted_first(reader, names, limits, path)
     cells = reader.read(wanted)
     properties = _read_custom(path, reader.archive, package.content_types, reader.members,
                               limits)
     return SubmissionCells(path, reader.sheetnames, reader.names, cells, properties, limits,
-                           reader=reader, loaded=set(chosen), read=wanted)
+                           reader=reader, loaded=set(chosen), read=dict(wanted))
+
+
+_WANTED: dict[tuple[int, tuple[str, ...] | None, ReadLimits], Any] = {}
+_WANTED_KEPT = 16
+_WANTED_CELLS_KEPT = 20_000
+"""The cells of a file asked for first are remembered up to this many (an exercise's
+are about 600), so that what a process keeps from file to file stays small."""
+
+
+def _wanted_first(reader: _Package, names: Collection[str] | None, limits: ReadLimits,
+                  path: Path) -> tuple[frozenset[str], dict[str, frozenset[str]]]:
+    """The names read first (``names`` that the file holds, else all) and the cells they
+    cover, by sheet; remembered for the defined names of a remembered workbook part
+    (`_remembered`), whose every file asks for the same."""
+    key = (id(reader.parsed_names), None if names is None else tuple(names), limits)
+    found = _WANTED.get(key)
+    if found is not None and found[0] is reader.parsed_names:
+        return found[1], found[2]
+    chosen = reader.names if names is None else \
+        {n: reader.names[n] for n in names if n in reader.names}
+    wanted = {sheet: frozenset(coordinates)
+              for sheet, coordinates in _wanted_by_sheet(chosen, limits, path).items()}
+    if sum(map(len, wanted.values())) <= _WANTED_CELLS_KEPT:
+        if len(_WANTED) >= _WANTED_KEPT:
+            _WANTED.clear()
+        # the parsed names are kept with their key, so that its id is not another's
+        _WANTED[key] = (reader.parsed_names, frozenset(chosen), wanted)
+    return frozenset(chosen), wanted
 
 
 def _read_custom(path: Path, archive: zipfile.ZipFile, types: dict[str, str],
