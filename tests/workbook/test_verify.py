@@ -233,6 +233,31 @@ def test_changed_swing_data_of_this_class_stay_a_graded_flag(klass, tmp_path):
     assert len(report.cells) > 250
 
 
+def test_every_flag_verify_raises_is_said_in_czech(klass, tmp_path):
+    """The flags of a copied file, of changed given data and of an untouched exercise, as
+    verify writes them, each have their Czech sentence in a Czech report (none is left in
+    English because its English wording changed)."""
+    from workbook.classwork.messages import flag_text
+    from workbook.classwork.report import format_report
+
+    key = load_key(klass.manifest)
+    first, second = klass.members[0], klass.members[1]
+    copied = _fill(first, tmp_path / second.path.name)  # 102 hands in 101's work
+    (tmp_path / "changed").mkdir()
+    changed = _fill(first, tmp_path / "changed" / first.path.name, class_seed=None)
+    wb = openpyxl.load_workbook(changed)
+    sheet, ref = _cells(wb, "delta_24")[3]
+    wb[sheet][ref] = wb[sheet][ref].value + 0.5
+    wb.save(changed)
+    reports = verify_submissions([copied, changed, klass.members[2].path], key, quiet=True)
+    flags = [flag for r in reports for flag in r.flags]
+    assert len(flags) >= 4
+    for flag in flags:
+        czech = flag_text(flag, "cs")
+        assert czech != flag, flag
+        assert czech in format_report(next(r for r in reports if flag in r.flags), lang="cs")
+
+
 def test_program_written_formulas_without_values_are_refused_without_libreoffice(klass, tmp_path):
     key = load_key(klass.manifest)
     member = klass.members[0]

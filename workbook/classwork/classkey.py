@@ -26,6 +26,7 @@ from ..reading.untrusted import one_line
 from ..writing.i18n import LANGUAGES
 from .classroom import MANIFEST_FORMAT, MANIFEST_NAME
 from .grading import Expectation
+from .messages import message
 from .rubric import DEFAULT_RUBRIC, Rubric
 
 __all__ = [
@@ -390,9 +391,9 @@ def match_student(key: ClassKey, path: Path, wb: Workbook,
     if "property_mismatch" in identity:
         flags.append(f"document property {identity['property_mismatch']} disagrees with its cell")
     if key.fingerprint_names and not fingerprint:
-        flags.append("the given data (δ, sensor readings) were changed or removed")
+        flags.append(message("flag.data_changed", "en"))
     elif key.fingerprint_names and by_data is None:
-        flags.append("the given data (δ, sensor readings) match no student of the class")
+        flags.append(message("flag.data_nobody", "en"))
     return submitter, owner, flags
 
 
