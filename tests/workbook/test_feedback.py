@@ -23,7 +23,7 @@ from workbook.classwork.grading import TOLERANCES, tolerance_for
 from workbook.classwork.messages import MESSAGES, PLURALS, count, flag_text, message, number
 from workbook.classwork.report import CellResult, SubmissionReport, format_report, format_summary
 from workbook.classwork.rubric import DEFAULT_RUBRIC, tidy_points
-from workbook.classwork.verify import check_submissions, verify_submissions
+from workbook.classwork.verify import check_submissions, verify_submission, verify_submissions
 from workbook.writing.i18n import LABELS
 
 CLASS_TEMPLATE = ROOT / "templates" / "class-exercise.toml"
@@ -89,6 +89,29 @@ def test_flags_are_said_in_czech():
     assert skip_text("the class's answer key", "cs") == "klíč správných odpovědí třídy"
     assert skip_text("an annotated copy written by verify --annotate", "cs") == (
         "opravená kopie zapsaná příkazem verify --annotate")
+
+
+@pytest.mark.parametrize("case", ["empty", "text", "csv", "xls", "encrypted", "ods",
+                                  "truncated", "no_workbook", "plain_zip", "bad_xml"])
+def test_why_a_common_broken_file_was_not_checked_is_said_in_czech(case, tmp_path):
+    """The faults students hand in (an empty or truncated upload, a renamed text, .xls or
+    .ods, a password, a damaged sheet), as the reader words them, each have their Czech
+    sentence; the file name and the library's own detail stay as they are."""
+    from tests.workbook import hostile
+    from workbook.classwork.messages import error_text
+    from workbook.classwork.report import format_report
+
+    make, _ = hostile.CASES[case]
+    path = make(tmp_path)
+    report = verify_submission(path, recalc=False)
+    assert report.status == "error"
+    czech = error_text(report.error, "cs")
+    assert czech != report.error and czech.startswith(f"{path}: ")
+    fault = report.error.removeprefix(f"{path}: ").split(" (")[0].split(";")[0]
+    assert fault not in czech  # the English fault is gone, not merely followed by Czech
+    assert format_report(report, lang="cs") == \
+        f"{path.name}: CHYBA {czech.removeprefix(f'{path}: ')}"
+    assert error_text(report.error, "en") == report.error
 
 
 # --- comments that do not leak --------------------------------------------------------

@@ -218,6 +218,28 @@ def test_a_workbook_of_another_class_is_an_error_not_a_grade(klass, other_klass,
     assert "\n" not in report.error
 
 
+def test_why_a_file_of_no_student_or_another_class_was_refused_is_said_in_czech(
+        klass, other_klass, tmp_path):
+    """A stranger's workbook, one of another class (with and without its seed cell) and one
+    whose formulas were never computed: the refusals, as verify words them, in Czech."""
+    from workbook.classwork.messages import error_text
+
+    key = load_key(klass.manifest)
+    stranger = other_klass.members[0]
+    (tmp_path / "no-seed").mkdir()
+    member = klass.members[0]
+    paths = [hostile.make_good_xlsx(tmp_path, "stranger.xlsx"),
+             _fill(stranger, tmp_path / stranger.path.name, class_seed="10"),
+             _fill(stranger, tmp_path / "no-seed" / stranger.path.name, class_seed=None),
+             _fill(member, tmp_path / "uncomputed.xlsx", spoil={("K_24", 0): "=1+1"})]
+    czech = [error_text(verify_submission(p, key, recalc=False).error, "cs") for p in paths]
+    assert czech[0].startswith("stranger.xlsx: nelze určit, čí je to odevzdání")
+    assert czech[1] == (f"{stranger.path.name}: sešit je ze třídy se semínkem 10, ale klíč "
+                        "patří semínku 9; použijte manifest.json té třídy")
+    assert "nepatří žádnému studentovi tohoto klíče (semínko třídy 9)" in czech[2]
+    assert czech[3].startswith("uncomputed.xlsx: vzorce bez vypočtených hodnot")
+
+
 def test_changed_swing_data_of_this_class_stay_a_graded_flag(klass, tmp_path):
     # The variant id still names the student: the δ were changed in a file of this class.
     key = load_key(klass.manifest)

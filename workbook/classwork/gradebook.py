@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 
 from ..errors import WorkbookError
 from .csv_safe import write_csv
-from .messages import flag_text, message, number, percent_value
+from .messages import error_text, flag_text, message, number, percent_value
 from .rubric import tidy_points
 
 if TYPE_CHECKING:  # annotations only: reading the delimiters must not import openpyxl
@@ -100,7 +100,7 @@ class GradebookRow:
     def status_text(self, lang: str = "en") -> str:
         """'ok', 'no submission', 'flagged: …; points withheld, would be 404/404', 'error: …'."""
         if self.status == "error":
-            return f"{message('grade.error', lang)}: {self.error}"
+            return f"{message('grade.error', lang)}: {error_text(self.error, lang)}"
         parts = []
         if self.status == "no submission":
             parts.append(message("grade.no_submission", lang))

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from ..writing.i18n import LABELS
 
 __all__ = ["MESSAGES", "PLURALS", "message", "count", "number", "percent", "reason_text",
-           "flag_text", "skip_text", "equation_text", "workbook_language", "consistent_reason"]
+           "flag_text", "skip_text", "error_text", "equation_text", "workbook_language", "consistent_reason"]
 
 MESSAGES: dict[str, tuple[str, str]] = {
     # the terminal report
@@ -80,6 +80,88 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "flag.untouched": ("no answers filled in", "nevyplněna žádná odpověď"),
     "flag.handed_in_by": ("their data were handed in by student {id} ({name}) in {file}",
                           "jeho data odevzdal i student {id} ({name}) v souboru {file}"),
+    # why a file could not be checked, as the reader and verify write it (English), the
+    # common faults in Czech ("{detail}" stays as the file or the library said it)
+    "error.damaged": ("the zip archive is damaged or truncated ({detail}); save the workbook "
+                      "again and resubmit the complete file",
+                      "archiv zip je poškozený nebo neúplný ({detail}); uložte sešit znovu a "
+                      "odevzdejte celý soubor"),
+    "error.empty": ("the file is empty (0 bytes); save the workbook again in Excel or "
+                    "LibreOffice and resubmit it",
+                    "soubor je prázdný (0 bajtů); uložte sešit znovu v Excelu nebo LibreOffice "
+                    "a odevzdejte ho znovu"),
+    "error.no_file": ("no such file; check the path", "soubor neexistuje; zkontrolujte cestu"),
+    "error.text": ("not an Excel workbook (a text file); open it in Excel or LibreOffice and "
+                   "save it as Excel Workbook (.xlsx)",
+                   "není to sešit Excelu (je to textový soubor); otevřete ho v Excelu nebo "
+                   "LibreOffice a uložte jako sešit Excelu (.xlsx)"),
+    "error.not_zip": ("not an Excel workbook (not a zip archive); open it in Excel or "
+                      "LibreOffice and save it as Excel Workbook (.xlsx)",
+                      "není to sešit Excelu (není to archiv zip); otevřete ho v Excelu nebo "
+                      "LibreOffice a uložte jako sešit Excelu (.xlsx)"),
+    "error.pdf": ("a PDF document, not an Excel workbook; hand in the .xlsx workbook itself, "
+                  "not a printout of it",
+                  "dokument PDF, ne sešit Excelu; odevzdejte samotný sešit .xlsx, ne jeho tisk"),
+    "error.xls": ("an old Excel 97-2003 file (.xls), not an .xlsx; open it and save it as "
+                  "Excel Workbook (.xlsx)",
+                  "starý soubor Excelu 97-2003 (.xls), ne .xlsx; otevřete ho a uložte jako "
+                  "sešit Excelu (.xlsx)"),
+    "error.password": ("the workbook is password-protected (encrypted); open it, remove the "
+                       "password (File > Info > Protect Workbook) and save again",
+                       "sešit je chráněný heslem (zašifrovaný); otevřete ho, odstraňte heslo "
+                       "(Soubor > Informace > Zamknout sešit) a uložte ho znovu"),
+    "error.ods": ("an OpenDocument spreadsheet ({kind}) named like an .xlsx, not an .xlsx; "
+                  "open it in LibreOffice and save it as Excel 2007-365 (.xlsx)",
+                  "tabulka OpenDocument ({kind}) pojmenovaná jako .xlsx, ne .xlsx; otevřete ji "
+                  "v LibreOffice a uložte jako Excel 2007-365 (.xlsx)"),
+    "error.not_workbook": ("a zip archive but not an Excel workbook (no [Content_Types].xml); "
+                           "open the original in a spreadsheet and save it as .xlsx",
+                           "archiv zip, ale ne sešit Excelu (chybí [Content_Types].xml); "
+                           "otevřete originál v tabulkovém procesoru a uložte ho jako .xlsx"),
+    "error.no_workbook": ("a zip archive without the workbook ({part} is missing); open the "
+                          "original in a spreadsheet and save it as .xlsx",
+                          "archiv zip bez sešitu (chybí {part}); otevřete originál v tabulkovém "
+                          "procesoru a uložte ho jako .xlsx"),
+    "error.malformed": ("malformed XML in {part} ({detail}); open it in Excel or LibreOffice "
+                        "and save it again",
+                        "poškozené XML v části {part} ({detail}); otevřete sešit v Excelu nebo "
+                        "LibreOffice a uložte ho znovu"),
+    "error.uncalculated": ("formulas without computed values (saved by a program, never by a "
+                           "spreadsheet); open it in Excel or LibreOffice, save it and check it "
+                           "again, or install LibreOffice (libreoffice-calc-nogui) to "
+                           "recalculate it",
+                           "vzorce bez vypočtených hodnot (soubor uložil program, nikdy "
+                           "tabulkový procesor); otevřete ho v Excelu nebo LibreOffice, uložte "
+                           "a zkontrolujte znovu, nebo nainstalujte LibreOffice "
+                           "(libreoffice-calc-nogui), které ho přepočte"),
+    "error.unmatched": ("cannot tell whose submission this is (no identity cell, file name or "
+                        "given data of this class); check the key, or rename the file "
+                        "<id>-<name>.xlsx",
+                        "nelze určit, čí je to odevzdání (žádná buňka s identitou, jméno "
+                        "souboru ani zadaná data této třídy); zkontrolujte klíč, nebo soubor "
+                        "přejmenujte na <id>-<jméno>.xlsx"),
+    "error.other_seed": ("this workbook is from class seed {seed} but the key is for seed "
+                         "{key_seed}; use that class's manifest.json",
+                         "sešit je ze třídy se semínkem {seed}, ale klíč patří semínku "
+                         "{key_seed}; použijte manifest.json té třídy"),
+    "error.other_class": ("matches no student of this class key (class seed {seed}): neither "
+                          "its given data (δ, sensor readings) nor its variant id belong to a "
+                          "student; check it with the manifest.json of the class it came from",
+                          "nepatří žádnému studentovi tohoto klíče (semínko třídy {seed}): ani "
+                          "jeho zadaná data (δ, údaje senzorů), ani varianta nepatří žádnému "
+                          "studentovi; zkontrolujte ho s manifest.json třídy, ze které pochází"),
+    "error.time": ("checking it took more than {seconds} s and was stopped; an exercise is "
+                   "checked in milliseconds, so hand in a fresh copy",
+                   "kontrola trvala déle než {seconds} s a byla zastavena; cvičení se "
+                   "kontroluje v milisekundách, odevzdejte proto novou kopii"),
+    "error.memory": ("checking it needed more than {megabytes} MB and was stopped; an "
+                     "exercise needs a few MB, so hand in a fresh copy",
+                     "kontrola potřebovala víc než {megabytes} MB a byla zastavena; cvičení "
+                     "potřebuje několik MB, odevzdejte proto novou kopii"),
+    "error.unexpected": ("could not be checked ({detail}); open it in Excel or LibreOffice, "
+                         "save it and hand it in again",
+                         "nelze zkontrolovat ({detail}); otevřete ho v Excelu nebo LibreOffice, "
+                         "uložte a odevzdejte znovu"),
     # the class summary at the end of a run
     "summary.title": ("Summary", "Přehled"),
     "summary.student": ("student", "student"),
@@ -274,6 +356,29 @@ def _translated(text: str, lang: str, patterns, prefix: str) -> str | None:
         if found and f"{prefix}.{key}" in MESSAGES:
             return message(f"{prefix}.{key}", lang, **found.groupdict())
     return None
+
+
+def _pattern_of(english: str) -> re.Pattern[str]:
+    """The English text of a message, its ``{fields}`` as named groups."""
+    parts = re.split(r"\{(\w+)\}", english)
+    return re.compile("".join(re.escape(part) if i % 2 == 0 else f"(?P<{part}>.+?)"
+                              for i, part in enumerate(parts)))
+
+
+_ERRORS = tuple((_pattern_of(en), key) for key, (en, _) in MESSAGES.items()
+                if key.startswith("error."))
+
+
+def error_text(error: str, lang: str = "en") -> str:
+    """Why a file could not be checked (the English one-line error, its file name first)
+    in ``lang``: each fault `MESSAGES` knows (``error.*``) said in that language, the file
+    name and any other text left as they are."""
+    if lang == "en":
+        return error
+    for pattern, key in _ERRORS:
+        error = pattern.sub(lambda found, key=key: message(key, lang, **found.groupdict()),
+                            error)
+    return error
 
 
 def reason_text(reason: str, lang: str = "en", *, held: bool = False) -> str:

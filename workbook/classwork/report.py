@@ -25,6 +25,7 @@ from .messages import (
     PLURALS,
     consistent_reason,
     count,
+    error_text,
     flag_text,
     message,
     number,
@@ -303,7 +304,7 @@ def format_report(report: SubmissionReport, *, show_right: bool = False,
         error = report.error or ""
         for prefix in (f"{report.path}: ", f"{name}: "):
             error = error.removeprefix(prefix)
-        return message("report.error", lang, file=name, error=error)
+        return message("report.error", lang, file=name, error=error_text(error, lang))
     head = message("report.head", lang, file=name, student=student_label(report, lang),
                    points=show_points(report.points, lang),
                    max=show_points(report.max_points, lang),
