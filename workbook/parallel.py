@@ -12,7 +12,7 @@ from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
-__all__ = ["PARALLEL_FROM", "default_workers", "process_map"]
+__all__ = ["PARALLEL_FROM", "default_workers", "long_lived_frozen", "process_map"]
 
 PARALLEL_FROM = 8
 """Below this many jobs a process pool costs more to start than it saves."""
@@ -57,6 +57,28 @@ def _share(value: Any, parent: int) -> None:
 def _call_with_shared(job: tuple[Callable, Any]) -> Any:
     func, item = job
     return func(item, _SHARED)
+
+
+@contextlib.contextmanager
+def long_lived_frozen(young: int | None = None) -> Iterator[None]:
+    """Exempt what exists now (modules, a class key, the caller's own objects) from
+    garbage collection while a class is made or checked, here and in the workers forked
+    meanwhile; with ``young``, collect the young objects only every ``young``
+    allocations.  Each file makes thousands of objects, and every collection of the
+    oldest generation would otherwise walk the whole heap again.  What the caller froze
+    itself is left as it is (nothing is done then)."""
+    if gc.get_freeze_count():
+        yield
+        return
+    thresholds = gc.get_threshold()
+    gc.freeze()
+    if young is not None:
+        gc.set_threshold(young, *thresholds[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*thresholds)
+        gc.unfreeze()
 
 
 @contextlib.contextmanager

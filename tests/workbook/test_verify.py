@@ -340,7 +340,8 @@ def test_two_files_of_one_student_and_an_untouched_exercise_are_flagged(klass, t
 def test_two_workers_report_what_one_process_reports(klass, tmp_path):
     """The reports that come back from the workers, as tuples made results again, equal
     those made in one process; the collector paused while they are gathered is running
-    again after, and one the caller paused stays paused."""
+    again after, and what was frozen meanwhile is unfrozen; a collector the caller paused
+    stays paused, and what the caller froze stays frozen."""
     import gc
 
     key = load_key(klass.manifest)
@@ -352,12 +353,15 @@ def test_two_workers_report_what_one_process_reports(klass, tmp_path):
     pooled = verify_submissions(paths, key, quiet=True, workers=2)
     assert pooled == here
     assert [r.status for r in pooled] == ["checked", "checked", "flagged", "error"]
-    assert gc.isenabled()
+    assert gc.isenabled() and gc.get_freeze_count() == 0  # what it froze, it unfroze
     gc.disable()
+    gc.freeze()
+    frozen = gc.get_freeze_count()
     try:
         verify_submissions(paths[:2], key, quiet=True, workers=2)
-        assert not gc.isenabled()
+        assert not gc.isenabled() and gc.get_freeze_count() == frozen
     finally:
+        gc.unfreeze()
         gc.enable()
 
 

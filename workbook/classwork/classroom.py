@@ -19,8 +19,6 @@ file under an exercise's name (a collected submission).
 
 from __future__ import annotations
 
-import contextlib
-import gc
 import hashlib
 import io
 import json
@@ -338,7 +336,7 @@ def make_class(
     ClassSeedMismatchError, ChangedClassFileError
     """
     from ..atomic import make_output_folder
-    from ..parallel import process_map
+    from ..parallel import long_lived_frozen, process_map
     from ..progress import Progress
     from .safe_paths import student_file_name, unique_paths
 
@@ -368,7 +366,9 @@ def make_class(
         if students and build is None and write is None else (None, None)
     first_schema = None if layout is None else layout.schema
     try:
-        with _long_lived_frozen(), \
+        # a student's build makes tens of thousands of objects that hold no cycle
+        # (workbook.writing.recording): the young ones are collected less often
+        with long_lived_frozen(young=10_000), \
                 process_map(_make_one, jobs, workers,
                             shared=(class_template, stamp, layout)) as outcomes, \
                 Progress(len(students), "students", quiet=quiet) as bar:
@@ -484,23 +484,6 @@ class _StudentEntries:
     def close(self) -> None:
         """Drop the entries (a class run that failed)."""
         self._out.close()
-
-
-@contextlib.contextmanager
-def _long_lived_frozen():
-    """Exempt what exists now (modules, the first exercise's stamp) from garbage collection
-    while the class is made, here and in the workers forked meanwhile, and collect the
-    young objects less often: a student's build makes tens of thousands of objects that
-    live until its file is written and hold no cycle (`workbook.writing.recording`), which each
-    collection would otherwise walk again, with the whole heap at every full one."""
-    thresholds = gc.get_threshold()
-    gc.freeze()
-    gc.set_threshold(10_000, *thresholds[1:])
-    try:
-        yield
-    finally:
-        gc.set_threshold(*thresholds)
-        gc.unfreeze()
 
 
 def _identity(student: Student, variant: Variant, class_seed: int) -> dict[str, str]:

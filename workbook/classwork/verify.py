@@ -39,7 +39,7 @@ from ..errors import (
     UncalculatedWorkbookError,
     WorkbookError,
 )
-from ..parallel import default_workers, process_map
+from ..parallel import default_workers, long_lived_frozen, process_map
 from ..progress import Progress
 from ..reading.budget import MEMORY_LIMIT_MB, file_budget
 from ..reading.cellreader import SubmissionCells, custom_properties
@@ -303,7 +303,7 @@ def verify_submissions(paths: Iterable[str | Path], key: ClassKey | None = None,
     jobs = [(Path(p), recalc, None) for p in paths]
     reports: list[SubmissionReport] = []
     pooled = (default_workers(len(jobs)) if workers is None else workers) > 1
-    with Progress(len(jobs), "submissions", quiet=quiet) as bar:
+    with Progress(len(jobs), "submissions", quiet=quiet) as bar, long_lived_frozen():
         try:
             with process_map(_verify_job, jobs, workers, shared=key) as outcomes, \
                     _collector_paused(pooled):
