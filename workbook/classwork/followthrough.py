@@ -19,7 +19,6 @@ place of each row alone (`workbook.writing.formulas.column_form`).
 from __future__ import annotations
 
 import math
-import re
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from functools import lru_cache
@@ -225,13 +224,13 @@ def _implied_by_columns(plan: KeyPlan, wrong: Mapping[Cell, float],
     swing's y, L and δk columns) imply, each run evaluated at once as one column
     (`workbook.writing.formulas.column_form`) instead of once a cell; the other cells are
     left to their own formulas."""
-    runs: dict[tuple[str, str, str], list[tuple[int, Cell, LedgerEntry]]] = {}
+    runs: dict[tuple[str, str, int], list[tuple[int, Cell, LedgerEntry]]] = {}
     for cell in wrong:
         entry = plan.entry(cell)
-        at = _CELL.fullmatch(cell[1])
+        at = cell_position(cell[1])
         if entry is not None and at is not None and plan.position(entry) == 0:
-            runs.setdefault((entry.sheet, entry.name, at[1]), []).append(
-                (int(at[2]), cell, entry))
+            row, column = at
+            runs.setdefault((entry.sheet, entry.name, column), []).append((row, cell, entry))
     out: dict[Cell, float] = {}
     for (sheet, _, _), members in runs.items():
         members.sort(key=lambda member: member[0])
@@ -260,11 +259,8 @@ def _column_run(plan: KeyPlan, run: list[tuple[int, Cell, LedgerEntry]], sheet: 
     return {cell: float(value) for (_, cell, _), value in zip(run, result[:, 0], strict=True)}
 
 
-_CELL = re.compile(r"([A-Z]{1,3})([0-9]{1,7})")
-
-
 def _row(coordinate: str) -> int:
-    return int(_CELL.fullmatch(coordinate)[2])
+    return cell_position(coordinate)[0]  # a ledger's own cell: always one of the sheet
 
 
 def consistent_cells(plan: KeyPlan, wrong: Mapping[Cell, float], values: StudentValues,
