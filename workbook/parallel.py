@@ -82,20 +82,38 @@ def long_lived_frozen(young: int | None = None) -> Iterator[None]:
 
 
 @contextlib.contextmanager
+def _collector_paused(paused: bool) -> Iterator[None]:
+    """No garbage collection (when ``paused``) while the results of a pool are gathered."""
+    enabled = paused and gc.isenabled()
+    if enabled:
+        gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
+@contextlib.contextmanager
 def process_map(func: Callable, jobs: Sequence, workers: int | None = None, *,
-                shared: Any = None) -> Iterator[Iterable]:
+                shared: Any = None, pause_collector: bool = False) -> Iterator[Iterable]:
     """Yield ``func(job, shared)`` for every job, in order, computed by ``workers`` processes.
 
     ``shared`` (a class key, say) goes to each worker once, not with every job: a large
     object pickled per chunk of jobs would cost more than the work.  ``func`` and the
     jobs must pickle when ``workers > 1``; with one worker they run here.
+
+    ``pause_collector`` keeps the garbage collector off while the workers' results are
+    gathered (here, not in the workers), for results that live as long as the run: every
+    collection of the oldest objects would walk all those gathered so far again.
     """
     workers = default_workers(len(jobs)) if workers is None else workers
     if workers <= 1:
         yield (func(job, shared) for job in jobs)
         return
     with ProcessPoolExecutor(max_workers=workers, initializer=_share,
-                             initargs=(shared, os.getpid())) as pool:
+                             initargs=(shared, os.getpid())) as pool, \
+            _collector_paused(pause_collector):
         # Small chunks: the last one leaves a worker idle for at most a few jobs, in a
         # class of 3 000 as in one of 300.
         yield pool.map(_call_with_shared, [(func, job) for job in jobs],

@@ -16,12 +16,10 @@ is recalculated in LibreOffice when it is installed, and refused otherwise with
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
-import gc
 import multiprocessing
 import tempfile
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,7 +37,7 @@ from ..errors import (
     UncalculatedWorkbookError,
     WorkbookError,
 )
-from ..parallel import default_workers, long_lived_frozen, process_map
+from ..parallel import long_lived_frozen, process_map
 from ..progress import Progress
 from ..reading.budget import MEMORY_LIMIT_MB, file_budget
 from ..reading.cellreader import SubmissionCells, custom_properties
@@ -302,11 +300,12 @@ def verify_submissions(paths: Iterable[str | Path], key: ClassKey | None = None,
     """
     jobs = [(Path(p), recalc, None) for p in paths]
     reports: list[SubmissionReport] = []
-    pooled = (default_workers(len(jobs)) if workers is None else workers) > 1
     with Progress(len(jobs), "submissions", quiet=quiet) as bar, long_lived_frozen():
         try:
-            with process_map(_verify_job, jobs, workers, shared=key) as outcomes, \
-                    _collector_paused(pooled):
+            # a report holds hundreds of results that live as long as the run (1.6 million
+            # for a class of 3 000): no collection walks them while they are gathered
+            with process_map(_verify_job, jobs, workers, shared=key,
+                             pause_collector=True) as outcomes:
                 for outcome in outcomes:
                     reports.append(_unpacked(outcome))
                     bar.advance()
@@ -320,22 +319,6 @@ def verify_submissions(paths: Iterable[str | Path], key: ClassKey | None = None,
     _flag_duplicates(reports)
     _flag_data_owners(reports)
     return reports
-
-
-@contextlib.contextmanager
-def _collector_paused(paused: bool) -> Iterator[None]:
-    """No garbage collection (when ``paused``) while the workers' reports are gathered:
-    each holds hundreds of results that live as long as the run, and every collection of
-    the oldest objects would walk all those gathered so far again (for a class of 3 000,
-    1.6 million), which took a third of the main process's time."""
-    enabled = paused and gc.isenabled()
-    if enabled:
-        gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
 
 
 def _recalculate_together(reports: list[SubmissionReport], key: ClassKey | None) -> None:
